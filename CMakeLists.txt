@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(silmocap VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SILMOCAP_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(SILMOCAP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SILMOCAP_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(Dependencies)
+include(Warnings)
+include(Helpers)
+
+if(SILMOCAP_BUILD_TESTS)
+  enable_testing()
+endif()
+
+add_subdirectory(core)
+add_subdirectory(synth)
+add_subdirectory(solver)
+add_subdirectory(eval)
+add_subdirectory(experiments)
+if(SILMOCAP_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+// placeholder: filled by its owner
+#include <benchmark/benchmark.h>

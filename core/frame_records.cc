@@ -1,0 +1,275 @@
+#include "core/frame_records.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace silmocap {
+namespace {
+
+using nlohmann::json;
+
+json Vec2(const glm::dvec2& v) { return json::array({v.x, v.y}); }
+json Vec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+json Joints2d(const std::array<glm::dvec2, kNumJoints>& j) {
+  json o = json::object();
+  for (int i = 0; i < kNumJoints; ++i) o[std::string(JointName(JointAt(i)))] = Vec2(j[i]);
+  return o;
+}
+json Joints3d(const std::array<glm::dvec3, kNumJoints>& j) {
+  json o = json::object();
+  for (int i = 0; i < kNumJoints; ++i) o[std::string(JointName(JointAt(i)))] = Vec3(j[i]);
+  return o;
+}
+json Params(const PoseParams& p) { return json(p.v); }
+
+// Field access with error messages naming the key.
+Status Need(const json& o, const char* key, const std::string& where) {
+  if (!o.is_object() || !o.contains(key)) return DataLoss("{}: missing key '{}'", where, key);
+  return Status::Ok();
+}
+
+Status ReadNumberArray(const json& a, size_t n, double* out, const std::string& where,
+                       const std::string& key) {
+  if (!a.is_array() || a.size() != n) {
+    return DataLoss("{}: '{}' must be an array of {} numbers", where, key, n);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (!a[i].is_number()) return DataLoss("{}: '{}'[{}] is not a number", where, key, i);
+    out[i] = a[i].get<double>();
+  }
+  return Status::Ok();
+}
+
+Status ReadJoints2d(const json& o, std::array<glm::dvec2, kNumJoints>* out,
+                    const std::string& where) {
+  for (int i = 0; i < kNumJoints; ++i) {
+    const std::string name(JointName(JointAt(i)));
+    if (!o.is_object() || !o.contains(name)) return DataLoss("{}: joints2d lacks '{}'", where, name);
+    double v[2];
+    SILMOCAP_RETURN_IF_ERROR(ReadNumberArray(o[name], 2, v, where, "joints2d." + name));
+    (*out)[i] = {v[0], v[1]};
+  }
+  return Status::Ok();
+}
+
+Status ReadJoints3d(const json& o, std::array<glm::dvec3, kNumJoints>* out,
+                    const std::string& where) {
+  for (int i = 0; i < kNumJoints; ++i) {
+    const std::string name(JointName(JointAt(i)));
+    if (!o.is_object() || !o.contains(name)) return DataLoss("{}: joints3d lacks '{}'", where, name);
+    double v[3];
+    SILMOCAP_RETURN_IF_ERROR(ReadNumberArray(o[name], 3, v, where, "joints3d." + name));
+    (*out)[i] = {v[0], v[1], v[2]};
+  }
+  return Status::Ok();
+}
+
+template <typename T, typename F>
+StatusOr<std::vector<T>> ReadLines(const std::string& path, F parse) {
+  std::ifstream in(path);
+  if (!in) return NotFound("{}: cannot open ({})", path, std::strerror(errno));
+  std::vector<T> out;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    auto r = parse(line, path + ":" + std::to_string(n));
+    if (!r.ok()) return r.status();
+    out.push_back(std::move(r).value());
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string_view NearerEndName(NearerEnd e) {
+  return e == NearerEnd::kProximal ? "proximal" : "distal";
+}
+
+StatusOr<NearerEnd> ParseNearerEnd(std::string_view name) {
+  if (name == "proximal") return NearerEnd::kProximal;
+  if (name == "distal") return NearerEnd::kDistal;
+  return InvalidArgument("nearer_end '{}': must be proximal or distal", name);
+}
+
+std::string ToJsonLine(const FrameTruth& t) {
+  json o;
+  o["frame"] = t.frame;
+  o["params"] = Params(t.params);
+  o["joints2d"] = Joints2d(t.joints2d);
+  o["joints3d"] = Joints3d(t.joints3d);
+  json segs = json::object();
+  for (int i = 0; i < kNumSegments; ++i) {
+    const SegmentTruth& s = t.segments[i];
+    segs[std::string(SegmentName(SegmentAt(i)))] = {
+        {"angle_deg", s.angle_deg},
+        {"nearer_end", std::string(NearerEndName(s.nearer_end))},
+        {"foreshortening", s.foreshortening},
+        {"visible_fraction", s.visible_fraction}};
+  }
+  o["segments"] = segs;
+  o["orientation"] = std::string(OrientationName(t.orientation));
+  o["scale"] = t.scale;
+  return o.dump();
+}
+
+std::string ToJsonLine(const SolvedFrame& f) {
+  json o;
+  o["frame"] = f.frame;
+  o["status"] = f.status;
+  o["keyframe"] = f.keyframe;
+  o["joints2d"] = Joints2d(f.joints2d);
+  o["joints3d"] = Joints3d(f.joints3d);
+  o["params"] = Params(f.params);
+  json segs = json::object();
+  for (int i = 0; i < kNumSegments; ++i) {
+    const SegmentEstimate& s = f.segments[i];
+    segs[std::string(SegmentName(SegmentAt(i)))] = {{"angle_deg", s.angle_deg},
+                                                    {"foreshortening", s.foreshortening},
+                                                    {"occluded", s.occluded}};
+  }
+  o["segments"] = segs;
+  o["fit_score"] = f.fit_score;
+  o["scale"] = f.scale;
+  o["time_ms"] = f.time_ms;
+  return o.dump();
+}
+
+StatusOr<FrameTruth> ParseFrameTruth(const std::string& line, const std::string& where) {
+  json o = json::parse(line, nullptr, /*allow_exceptions=*/false);
+  if (o.is_discarded()) return DataLoss("{}: not valid JSON", where);
+  FrameTruth t;
+  for (const char* key : {"frame", "params", "joints2d", "joints3d", "segments", "orientation", "scale"}) {
+    SILMOCAP_RETURN_IF_ERROR(Need(o, key, where));
+  }
+  if (!o["frame"].is_number_integer()) return DataLoss("{}: 'frame' must be an integer", where);
+  t.frame = o["frame"].get<int>();
+  SILMOCAP_RETURN_IF_ERROR(ReadNumberArray(o["params"], PoseParams::kSize, t.params.v.data(), where, "params"));
+  SILMOCAP_RETURN_IF_ERROR(ReadJoints2d(o["joints2d"], &t.joints2d, where));
+  SILMOCAP_RETURN_IF_ERROR(ReadJoints3d(o["joints3d"], &t.joints3d, where));
+  for (int i = 0; i < kNumSegments; ++i) {
+    const std::string name(SegmentName(SegmentAt(i)));
+    const json& segs = o["segments"];
+    if (!segs.is_object() || !segs.contains(name)) return DataLoss("{}: segments lacks '{}'", where, name);
+    const json& s = segs[name];
+    for (const char* key : {"angle_deg", "nearer_end", "foreshortening", "visible_fraction"}) {
+      SILMOCAP_RETURN_IF_ERROR(Need(s, key, where + " segments." + name));
+    }
+    if (!s["angle_deg"].is_number() || !s["foreshortening"].is_number() ||
+        !s["visible_fraction"].is_number() || !s["nearer_end"].is_string()) {
+      return DataLoss("{}: segments.{} has a value of the wrong type", where, name);
+    }
+    t.segments[i].angle_deg = s["angle_deg"].get<double>();
+    t.segments[i].foreshortening = s["foreshortening"].get<double>();
+    t.segments[i].visible_fraction = s["visible_fraction"].get<double>();
+    auto ne = ParseNearerEnd(s["nearer_end"].get<std::string>());
+    if (!ne.ok()) return ne.status().WithContext(where);
+    t.segments[i].nearer_end = *ne;
+  }
+  if (!o["orientation"].is_string()) return DataLoss("{}: 'orientation' must be a string", where);
+  auto orient = ParseOrientation(o["orientation"].get<std::string>());
+  if (!orient.ok()) return orient.status().WithContext(where);
+  t.orientation = *orient;
+  if (!o["scale"].is_number()) return DataLoss("{}: 'scale' must be a number", where);
+  t.scale = o["scale"].get<double>();
+  return t;
+}
+
+StatusOr<SolvedFrame> ParseSolvedFrame(const std::string& line, const std::string& where) {
+  json o = json::parse(line, nullptr, /*allow_exceptions=*/false);
+  if (o.is_discarded()) return DataLoss("{}: not valid JSON", where);
+  SolvedFrame f;
+  for (const char* key : {"frame", "status", "keyframe", "joints2d", "joints3d", "params"}) {
+    SILMOCAP_RETURN_IF_ERROR(Need(o, key, where));
+  }
+  if (!o["frame"].is_number_integer() || !o["status"].is_string() || !o["keyframe"].is_boolean()) {
+    return DataLoss("{}: 'frame', 'status' or 'keyframe' has the wrong type", where);
+  }
+  f.frame = o["frame"].get<int>();
+  f.status = o["status"].get<std::string>();
+  f.keyframe = o["keyframe"].get<bool>();
+  SILMOCAP_RETURN_IF_ERROR(ReadJoints2d(o["joints2d"], &f.joints2d, where));
+  SILMOCAP_RETURN_IF_ERROR(ReadJoints3d(o["joints3d"], &f.joints3d, where));
+  SILMOCAP_RETURN_IF_ERROR(ReadNumberArray(o["params"], PoseParams::kSize, f.params.v.data(), where, "params"));
+  if (o.contains("segments") && o["segments"].is_object()) {
+    for (int i = 0; i < kNumSegments; ++i) {
+      const std::string name(SegmentName(SegmentAt(i)));
+      if (!o["segments"].contains(name)) continue;
+      const json& s = o["segments"][name];
+      if (s.contains("angle_deg") && s["angle_deg"].is_number()) f.segments[i].angle_deg = s["angle_deg"].get<double>();
+      if (s.contains("foreshortening") && s["foreshortening"].is_number()) f.segments[i].foreshortening = s["foreshortening"].get<double>();
+      if (s.contains("occluded") && s["occluded"].is_boolean()) f.segments[i].occluded = s["occluded"].get<bool>();
+    }
+  }
+  if (o.contains("fit_score") && o["fit_score"].is_number()) f.fit_score = o["fit_score"].get<double>();
+  if (o.contains("scale") && o["scale"].is_number()) f.scale = o["scale"].get<double>();
+  if (o.contains("time_ms") && o["time_ms"].is_number()) f.time_ms = o["time_ms"].get<double>();
+  return f;
+}
+
+StatusOr<std::vector<FrameTruth>> ReadTruthFile(const std::string& path) {
+  return ReadLines<FrameTruth>(path, ParseFrameTruth);
+}
+
+StatusOr<std::vector<SolvedFrame>> ReadPosesFile(const std::string& path) {
+  return ReadLines<SolvedFrame>(path, ParseSolvedFrame);
+}
+
+StatusOr<std::unique_ptr<AtomicFileWriter>> AtomicFileWriter::Open(const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) return NotFound("{}: cannot create ({})", tmp, std::strerror(errno));
+  return std::unique_ptr<AtomicFileWriter>(new AtomicFileWriter(path, f));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (file_ != nullptr) std::fclose(file_);
+  if (!committed_) {
+    std::error_code ec;
+    std::filesystem::remove(path_ + ".tmp", ec);
+  }
+}
+
+Status AtomicFileWriter::Write(const std::string& text) {
+  if (file_ == nullptr) return FailedPrecondition("{}: already committed", path_);
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) {
+    return Internal("{}: write failed ({})", path_ + ".tmp", std::strerror(errno));
+  }
+  return Status::Ok();
+}
+
+Status AtomicFileWriter::Commit() {
+  if (file_ == nullptr) return FailedPrecondition("{}: already committed", path_);
+  const bool flushed = std::fflush(file_) == 0;
+  std::fclose(file_);
+  file_ = nullptr;
+  if (!flushed) return Internal("{}: flush failed", path_ + ".tmp");
+  std::error_code ec;
+  std::filesystem::rename(path_ + ".tmp", path_, ec);
+  if (ec) return Internal("{}: rename failed ({})", path_, ec.message());
+  committed_ = true;
+  return Status::Ok();
+}
+
+Status WriteFileAtomic(const std::string& path, const std::string& contents) {
+  SILMOCAP_ASSIGN_OR_RETURN(auto writer, AtomicFileWriter::Open(path));
+  SILMOCAP_RETURN_IF_ERROR(writer->Write(contents));
+  return writer->Commit();
+}
+
+StatusOr<std::string> ReadFileToString(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return NotFound("{}: cannot open ({})", path, std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace silmocap

@@ -1,0 +1,73 @@
+// The solver end to end: frames -> background -> silhouette -> 2D fit (per frame), then key
+// frames -> 3D lift -> interpolation, then outputs (poses.jsonl, motion.bvh, overlays,
+// contact sheet).
+//
+// The 2D pass and the 3D pass are separate so that the evaluation harness can put a simulated
+// user between them (it needs the automatic 2D joints to decide which joints to correct).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/frame_records.h"
+#include "core/pose2d.h"
+#include "core/status.h"
+#include "core/user_inputs.h"
+#include "solver/background.h"
+#include "solver/fit2d.h"
+#include "solver/frame_source.h"
+#include "solver/keyframes.h"
+#include "solver/lift3d.h"
+#include "solver/silhouette.h"
+
+namespace silmocap {
+
+// All solver options, as the config's `solver.` keys.
+struct SolverOptions {
+  BackgroundOptions background;
+  SilhouetteOptions silhouette;
+  Fit2dOptions fit2d;
+  Lift3dOptions lift3d;
+  KeyframeOptions keyframes;
+  InterpolationMode interpolation = InterpolationMode::kLinear;
+  Status Validate() const;
+};
+
+// Result of the 2D pass for one frame.
+struct Frame2d {
+  int frame = 0;
+  std::string status = "ok";  // "ok" | "no_performer"
+  Pose2d pose;                // valid when status == "ok"
+  BoundingBox box;
+  int silhouette_area_px = 0;
+  double time_ms = 0.0;       // background + silhouette + fit time for this frame
+};
+
+using ProgressCallback = std::function<void(int frames_done)>;
+
+// Streams every frame of `source` through background estimation, silhouette extraction and the
+// 2D fit. Memory: O(warm-up frames + one frame) images, plus the small per-frame 2D results.
+// A frame without a performer gets status "no_performer"; the run goes on.
+StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source, const SolverOptions& options,
+                                               const ProgressCallback& progress = {});
+
+// Key frames of a solved 2D sequence (indices into `frames`, sorted, unique; never a
+// "no_performer" frame).
+std::vector<int> SelectKeyframes(const std::vector<Frame2d>& frames, const KeyframeOptions& options);
+
+// Lifts the key frames with the user's inputs and interpolates the frames between them. Frames
+// before the first / after the last key frame hold the nearest key pose. Returns one SolvedFrame
+// per input frame, in order.
+StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& frames,
+                                                  const std::vector<int>& keyframes,
+                                                  const UserInputs& inputs,
+                                                  const SolverOptions& options);
+
+// Writes poses.jsonl, motion.bvh, overlays/NNNNNN.png and contact_sheet.png into `out_dir`
+// (created). Overlays re-read `source` from the start, streaming. Files are written atomically.
+Status WriteSolveOutputs(FrameSource& source, const std::vector<Frame2d>& frames,
+                         const std::vector<SolvedFrame>& solved, const SolverOptions& options,
+                         double fps, const std::string& out_dir, bool write_overlays = true);
+
+}  // namespace silmocap

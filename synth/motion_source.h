@@ -1,0 +1,53 @@
+// Motion sources: a BVH clip retargeted onto the 10-cylinder model (issue: foundation, part 3).
+//
+// Retargeting keeps the source's segment directions and torso orientation and the model's own
+// segment lengths (from BodyDimensions), so a clip drives any body.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/body_model.h"
+#include "core/pose.h"
+#include "core/status.h"
+
+namespace silmocap {
+
+// Which source joints define each model joint. Built-in maps exist for the CMU skeletons shipped
+// in data/mocap/ ("cmu" for 131_xx: LeftHip/LeftKnee/...; "secondlife" for 60_01_scaled:
+// hip/lThigh/lShin/...); "auto" picks one by the joint names found in the file; any other value
+// is a path to a mapping file (format documented in synth/joint_map.h).
+struct MotionOptions {
+  std::string path;              // BVH file
+  std::string joint_map = "auto";
+  // Resample the clip to this rate first (frames per second, > 0); 0 keeps the clip's own rate.
+  // Rotations are interpolated by quaternion slerp, root positions linearly.
+  double fps = 0.0;
+  // Frames to take, at the (resampled) rate: [start, end) in steps of `step`; end = -1 means to
+  // the end of the clip. Frames outside the clip are an error (kOutOfRange).
+  int start = 0;
+  int end = -1;
+  int step = 1;
+  Status Validate() const;
+};
+
+// Parses "START:END:STEP", "START:END" or "START:" (END exclusive; empty END = to the end).
+Status ParseFrameRange(const std::string& text, int* start, int* end, int* step);
+
+struct MotionClip {
+  // World-frame poses (y up, metres), one per selected frame. Directions and torso_left come from
+  // the source; pelvis is the source root position converted to metres and scaled by
+  // model height / source height, so the stride matches the model's legs.
+  std::vector<SkeletonPose> poses;
+  double fps = 0.0;                 // rate of `poses` (after resampling and step)
+  std::vector<double> source_time_s;  // time in the source clip of each pose
+  std::string source_path;
+  std::string joint_map_used;       // "cmu", "secondlife" or the mapping file
+  int source_frames = 0;            // frames in the source clip
+  double source_fps = 0.0;
+};
+
+// Loads, resamples and retargets. `body` is only used for the root-position scaling.
+StatusOr<MotionClip> LoadMotionClip(const MotionOptions& options, const BodyDimensions& body);
+
+}  // namespace silmocap

@@ -1,0 +1,66 @@
+// Renders a motion clip with the cylinder body into DIR (the layout later stages rely on):
+//   DIR/frames/000000.png ...   images (RGB)
+//   DIR/masks/000000.png ...    true silhouette (0 or 255)
+//   DIR/parts/000000.png ...    part labels (0 = background, 1..10 = Segment index + 1)
+//   DIR/truth.jsonl             one FrameTruth per frame (core/frame_records.h), in order
+//   DIR/sequence.json           camera, body dimensions, fps, source clip and frame numbers
+// Frames stream to disk one at a time; memory does not grow with sequence length.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/body_model.h"
+#include "core/camera.h"
+#include "core/status.h"
+#include "synth/motion_source.h"
+
+namespace silmocap {
+
+struct CameraOptions {
+  CameraType type = CameraType::kOrthographic;
+  int width_px = 640;
+  int height_px = 480;
+  // Azimuth of the camera around the performer (degrees): 0 = in front of the performer's
+  // initial facing direction, 90 = at the performer's left side (the performer is seen in
+  // profile, facing image right... see synth/camera_rig.cc for the exact convention).
+  double azimuth_deg = 90.0;
+  // Perspective only: distance from the clip's mean pelvis (m), camera height above the ground
+  // (m), focal length (pixels; 0 = fit the clip's extent into the frame).
+  double distance_m = 8.0;
+  double height_m = 1.0;
+  double focal_px = 0.0;
+  // Fraction of the frame the clip's extent (all frames) fills at most (0, 1].
+  double fill = 0.8;
+  Status Validate() const;
+};
+
+struct RenderOptions {
+  MotionOptions motion;
+  CameraOptions camera;
+  double body_height_m = 1.75;
+  double body_perturb = 0.0;          // PerturbBody fraction, [0, 0.5)
+  double torso_depth_ratio = 0.5;     // BodyDimensions::torso_depth_ratio
+  std::string background;             // image file, or "" / "procedural" for a seeded texture
+  double noise_sigma = 0.0;           // Gaussian sensor noise (8-bit levels, >= 0)
+  bool shadow = false;                // cast shadow on the ground
+  double flicker = 0.0;               // per-frame illumination gain jitter (fraction, [0, 0.5])
+  int supersampling = 1;              // rays per pixel per axis (1..4)
+  int threads = 0;                    // 0 = all cores
+  uint64_t seed = 1;
+  Status Validate() const;
+};
+
+struct RenderSummary {
+  int frames = 0;
+  double fps = 0.0;
+  double seconds = 0.0;
+  std::string out_dir;
+};
+
+// frames_done callback for progress display.
+StatusOr<RenderSummary> RenderSequence(const RenderOptions& options, const std::string& out_dir,
+                                       const std::function<void(int done, int total)>& progress = {});
+
+}  // namespace silmocap

@@ -1,0 +1,1 @@
+# Each owner appends its end-to-end test files here.
