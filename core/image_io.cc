@@ -1,1 +1,132 @@
-// placeholder: filled by its owner
+#include "core/image_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <system_error>
+#include <vector>
+
+#include <OpenImageIO/imageio.h>
+
+namespace silmocap {
+namespace {
+
+// Writes `channels`-channel 8-bit pixels to `path` via a temporary file and rename.
+Status WritePngPixels(const std::string& path, int width, int height, int channels,
+                      const std::vector<uint8_t>& pixels) {
+  if (width <= 0 || height <= 0) {
+    return InvalidArgument("{}: cannot write an empty image ({}x{})", path, width, height);
+  }
+  if (pixels.size() != static_cast<size_t>(width) * height * channels) {
+    return InvalidArgument("{}: image buffer has {} bytes, expected {}x{}x{}", path, pixels.size(),
+                           width, height, channels);
+  }
+  const std::string tmp = path + ".tmp";
+  // The format comes from the name "png", not from the temporary file's extension.
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("png");
+  if (!out) return Internal("{}: OpenImageIO has no PNG writer: {}", path, OIIO::geterror());
+  OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+  if (!out->open(tmp, spec)) {
+    return Internal("{}: cannot open for writing: {}", tmp, out->geterror());
+  }
+  const bool wrote = out->write_image(OIIO::TypeDesc::UINT8, pixels.data());
+  const bool closed = out->close();
+  if (!wrote || !closed) {
+    const std::string err = out->geterror();
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    return Internal("{}: write failed: {}", tmp, err);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    return Internal("{}: cannot rename from {}: {}", path, tmp, ec.message());
+  }
+  return Status::Ok();
+}
+
+struct RawImage {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  std::vector<uint8_t> pixels;
+};
+
+// Opens, validates the header, then reads all channels as 8 bit.
+StatusOr<RawImage> ReadRaw(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return NotFound("{}: no such file", path);
+  if (std::filesystem::is_directory(path, ec)) return DataLoss("{}: is a directory", path);
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
+  if (!in) {
+    return DataLoss("{}: not a readable image: {}", path, OIIO::geterror());
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  RawImage raw;
+  raw.width = spec.width;
+  raw.height = spec.height;
+  raw.channels = spec.nchannels;
+  if (raw.width < 1 || raw.width > kMaxImageSidePx || raw.height < 1 ||
+      raw.height > kMaxImageSidePx) {
+    return DataLoss("{}: image size {}x{} outside [1, {}]", path, raw.width, raw.height,
+                    kMaxImageSidePx);
+  }
+  if (raw.channels < 1 || raw.channels > kMaxImageChannels) {
+    return DataLoss("{}: {} channels, must be in [1, {}]", path, raw.channels, kMaxImageChannels);
+  }
+  raw.pixels.resize(static_cast<size_t>(raw.width) * raw.height * raw.channels);
+  if (!in->read_image(0, 0, 0, raw.channels, OIIO::TypeDesc::UINT8, raw.pixels.data())) {
+    return DataLoss("{}: corrupt or truncated image: {}", path, in->geterror());
+  }
+  in->close();
+  return raw;
+}
+
+uint8_t Luma(uint8_t r, uint8_t g, uint8_t b) {
+  return static_cast<uint8_t>(std::lround(0.299 * r + 0.587 * g + 0.114 * b));
+}
+
+}  // namespace
+
+Status WritePng(const std::string& path, const ImageRgb8& image) {
+  return WritePngPixels(path, image.width, image.height, 3, image.pixels);
+}
+
+Status WritePng(const std::string& path, const ImageGray8& image) {
+  return WritePngPixels(path, image.width, image.height, 1, image.pixels);
+}
+
+StatusOr<ImageRgb8> ReadImageRgb(const std::string& path) {
+  SILMOCAP_ASSIGN_OR_RETURN(RawImage raw, ReadRaw(path));
+  ImageRgb8 img(raw.width, raw.height);
+  const size_t n = static_cast<size_t>(raw.width) * raw.height;
+  const int c = raw.channels;
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t* src = &raw.pixels[i * c];
+    uint8_t* dst = &img.pixels[i * 3];
+    if (c < 3) {  // gray or gray + alpha
+      dst[0] = dst[1] = dst[2] = src[0];
+    } else {  // RGB or RGBA: alpha dropped
+      dst[0] = src[0];
+      dst[1] = src[1];
+      dst[2] = src[2];
+    }
+  }
+  return img;
+}
+
+StatusOr<ImageGray8> ReadImageGray(const std::string& path) {
+  SILMOCAP_ASSIGN_OR_RETURN(RawImage raw, ReadRaw(path));
+  ImageGray8 img(raw.width, raw.height);
+  const size_t n = static_cast<size_t>(raw.width) * raw.height;
+  const int c = raw.channels;
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t* src = &raw.pixels[i * c];
+    img.pixels[i] = c < 3 ? src[0] : Luma(src[0], src[1], src[2]);
+  }
+  return img;
+}
+
+}  // namespace silmocap

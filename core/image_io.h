@@ -1,0 +1,37 @@
+// PNG/JPEG reading and writing for the module-level image types (core/image.h). OpenImageIO
+// stays inside image_io.cc.
+//
+// Writes are atomic: the image goes to "<path>.tmp" and is renamed onto `path` only when
+// complete, so a crash or a full disk never leaves a half-written PNG that a later stage would
+// read as a corrupt frame.
+//
+// Reads treat files as untrusted (HOUSE_STYLE.md): width, height and channel count are checked
+// after opening and before any pixel is read (OpenImageIO 2.4 enforces few limits itself).
+#pragma once
+
+#include <string>
+
+#include "core/image.h"
+#include "core/status.h"
+
+namespace silmocap {
+
+// Limits accepted by the readers.
+inline constexpr int kMaxImageSidePx = 16384;  // width and height in [1, kMaxImageSidePx]
+inline constexpr int kMaxImageChannels = 4;    // channel count in [1, kMaxImageChannels]
+
+// Writes an 8-bit PNG (the format is always PNG, whatever `path`'s extension). Fails with
+// kInvalidArgument for an empty or inconsistent image and kInternal when the file cannot be
+// written; the message names `path`.
+Status WritePng(const std::string& path, const ImageRgb8& image);
+Status WritePng(const std::string& path, const ImageGray8& image);
+
+// Reads any format OpenImageIO knows (PNG, JPEG, ...) as 8-bit RGB: gray is replicated to three
+// channels, alpha is dropped. kNotFound for a missing file; kDataLoss for a corrupt or truncated
+// file or one outside the limits above; the message names the file.
+StatusOr<ImageRgb8> ReadImageRgb(const std::string& path);
+// As ReadImageRgb but as 8-bit gray: colour is converted with Rec. 601 luma weights
+// (0.299 R + 0.587 G + 0.114 B, rounded), alpha is dropped.
+StatusOr<ImageGray8> ReadImageGray(const std::string& path);
+
+}  // namespace silmocap
