@@ -2,6 +2,7 @@
 // files). Row-major, tightly packed, top row first.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
