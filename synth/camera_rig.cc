@@ -1,1 +1,150 @@
-// placeholder: filled by its owner
+#include "synth/camera_rig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+namespace silmocap {
+
+Status CameraOptions::Validate() const {
+  if (width_px < 1 || width_px > 16384) {
+    return InvalidArgument("camera.width_px = {}: must be in [1, 16384]", width_px);
+  }
+  if (height_px < 1 || height_px > 16384) {
+    return InvalidArgument("camera.height_px = {}: must be in [1, 16384]", height_px);
+  }
+  if (!std::isfinite(azimuth_deg)) {
+    return InvalidArgument("camera.azimuth_deg = {}: must be finite", azimuth_deg);
+  }
+  if (!(distance_m > 0.0) || !std::isfinite(distance_m)) {
+    return InvalidArgument("camera.distance_m = {}: must be > 0", distance_m);
+  }
+  if (!std::isfinite(height_m)) {
+    return InvalidArgument("camera.height_m = {}: must be finite", height_m);
+  }
+  if (!(focal_px >= 0.0) || !std::isfinite(focal_px)) {
+    return InvalidArgument("camera.focal_px = {}: must be >= 0 (0 = fit)", focal_px);
+  }
+  if (!(fill > 0.0 && fill <= 1.0)) {
+    return InvalidArgument("camera.fill = {}: must be in (0, 1]", fill);
+  }
+  return Status::Ok();
+}
+
+StatusOr<CameraRig> MakeCameraRig(const std::vector<SkeletonPose>& world_poses,
+                                  const BodyDimensions& body,
+                                  const CameraOptions& options) {
+  SILMOCAP_RETURN_IF_ERROR(options.Validate());
+  SILMOCAP_RETURN_IF_ERROR(body.Validate());
+  if (world_poses.empty()) return InvalidArgument("camera rig: the clip has no frames");
+  const glm::dvec3 up(0.0, 1.0, 0.0);
+
+  // f0: the first frame's forward = cross(torso_left, up), made horizontal.
+  glm::dvec3 f0 = glm::cross(world_poses.front().torso_left, up);
+  f0.y = 0.0;
+  if (glm::length(f0) < 1e-6) {
+    return InvalidArgument("camera rig: the first frame's torso_left is vertical; no facing "
+                           "direction to place the camera by");
+  }
+  f0 = glm::normalize(f0);
+
+  glm::dvec3 centre(0.0);
+  double lowest_ankle = std::numeric_limits<double>::infinity();
+  for (const SkeletonPose& p : world_poses) {
+    centre += p.pelvis;
+    const auto j = ForwardKinematics(p, body);
+    lowest_ankle = std::min({lowest_ankle, j[Index(Joint::kLeftAnkle)].y,
+                             j[Index(Joint::kRightAnkle)].y});
+  }
+  centre /= static_cast<double>(world_poses.size());
+  const double lower_leg_radius = 0.5 * std::max(body.diameter(Segment::kLeftLowerLeg),
+                                                 body.diameter(Segment::kRightLowerLeg));
+
+  CameraRig rig;
+  rig.facing_world = f0;
+  rig.ground_y_world_m = lowest_ankle - lower_leg_radius;
+
+  // Ry(azimuth) f0, Ry counter-clockwise about +y seen from above (right-handed about +y).
+  const double az = options.azimuth_deg * M_PI / 180.0;
+  const glm::dvec3 offset(std::cos(az) * f0.x + std::sin(az) * f0.z, 0.0,
+                          -std::sin(az) * f0.x + std::cos(az) * f0.z);
+  glm::dvec3 position = centre + options.distance_m * offset;
+  position.y = options.type == CameraType::kPerspective
+                   ? rig.ground_y_world_m + options.height_m
+                   : centre.y;
+  rig.position_world = position;
+
+  // Horizontal camera looking at the clip centre: z_cam points back toward the camera.
+  const glm::dvec3 z_cam = glm::normalize(glm::dvec3(offset.x, 0.0, offset.z));
+  const glm::dvec3 y_cam = up;
+  const glm::dvec3 x_cam = glm::cross(y_cam, z_cam);
+  glm::dmat3 r(1.0);
+  for (int k = 0; k < 3; ++k) {  // rows of camera_from_world are the camera axes (glm: m[col][row])
+    r[k][0] = x_cam[k];
+    r[k][1] = y_cam[k];
+    r[k][2] = z_cam[k];
+  }
+  Camera& cam = rig.camera;
+  cam.type = options.type;
+  cam.width_px = options.width_px;
+  cam.height_px = options.height_px;
+  cam.camera_from_world_rotation = r;
+  cam.camera_from_world_translation = -(r * position);
+  rig.ground_y_camera_m = rig.ground_y_world_m - position.y;
+
+  // The clip's extent in the camera frame; the margin covers the thickest segment's radius.
+  double margin = 0.0;
+  for (int i = 0; i < kNumSegments; ++i) margin = std::max(margin, 0.5 * body.diameter_m[i]);
+  double xmin = 1e30, xmax = -1e30, ymin = 1e30, ymax = -1e30, zmin = 1e30, zmax = -1e30;
+  for (const SkeletonPose& p : world_poses) {
+    for (const glm::dvec3& jw : ForwardKinematics(p, body)) {
+      const glm::dvec3 jc = cam.CameraFromWorld(jw);
+      zmin = std::min(zmin, jc.z);
+      zmax = std::max(zmax, jc.z);
+      double x = jc.x, y = jc.y, m = margin;
+      if (cam.type == CameraType::kPerspective) {
+        if (!(jc.z < -(margin + 0.05))) {
+          return InvalidArgument(
+              "camera.distance_m = {}: the performer comes within {:.2f} m of the perspective "
+              "camera (or behind it); increase the distance",
+              options.distance_m, -jc.z);
+        }
+        x /= -jc.z;  // normalised image coordinates
+        y /= -jc.z;
+        m /= -jc.z;
+      }
+      xmin = std::min(xmin, x - m);
+      xmax = std::max(xmax, x + m);
+      ymin = std::min(ymin, y - m);
+      ymax = std::max(ymax, y + m);
+    }
+  }
+  // Do not let the ground contact fall outside the frame: include the ground line under the
+  // clip's mean pelvis.
+  const glm::dvec3 ground_c = cam.CameraFromWorld(glm::dvec3(centre.x, rig.ground_y_world_m,
+                                                             centre.z));
+  const double ground_y = cam.type == CameraType::kPerspective ? ground_c.y / -ground_c.z
+                                                                : ground_c.y;
+  ymin = std::min(ymin, ground_y);
+  rig.backdrop_z_camera_m = zmin - margin - 0.5;
+
+  const double w = std::max(xmax - xmin, 1e-6);
+  const double h = std::max(ymax - ymin, 1e-6);
+  double s = options.fill * std::min(cam.width_px / w, cam.height_px / h);
+  if (cam.type == CameraType::kPerspective) {
+    if (options.focal_px > 0.0) s = options.focal_px;
+    cam.focal_px = s;
+  } else {
+    cam.scale_px_per_m = s;
+  }
+  // Centre the extent (image y runs down: Project uses principal.y - s * y).
+  cam.principal_px = glm::dvec2(0.5 * cam.width_px - s * 0.5 * (xmin + xmax),
+                                0.5 * cam.height_px + s * 0.5 * (ymin + ymax));
+  SILMOCAP_RETURN_IF_ERROR(cam.Validate());
+  return rig;
+}
+
+}  // namespace silmocap

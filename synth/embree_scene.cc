@@ -1,1 +1,309 @@
-// placeholder: filled by its owner
+// All of silmocap's rtc* calls, in the shape of Embree's tutorials/minimal: device with an error
+// callback, scene, one user geometry with bounds / intersect / occluded callbacks, commit, query.
+#include "synth/embree_scene.h"
+
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <string>
+#include <utility>
+
+#include <embree3/rtcore.h>
+#include <glm/geometric.hpp>
+
+namespace silmocap {
+
+void CylinderShape::Bounds(glm::dvec3* lo, glm::dvec3* hi) const {
+  // An end ellipse c + ru cos(a) u + rv sin(a) v spans +-sqrt((ru u_k)^2 + (rv v_k)^2) about c
+  // along coordinate k; the cylinder is the convex hull of its two end ellipses.
+  glm::dvec3 ext;
+  for (int k = 0; k < 3; ++k) {
+    ext[k] = std::sqrt(u_radius_m * u_radius_m * u_axis[k] * u_axis[k] +
+                       v_radius_m * v_radius_m * v_axis[k] * v_axis[k]);
+  }
+  const glm::dvec3 a = base;
+  const glm::dvec3 b = tip();
+  *lo = glm::min(a, b) - ext;
+  *hi = glm::max(a, b) + ext;
+}
+
+std::array<CylinderShape, kNumSegments> BodyCylinders(const SkeletonPose& pose,
+                                                      const BodyDimensions& body) {
+  const auto joints = ForwardKinematics(pose, body);
+  std::array<CylinderShape, kNumSegments> shapes;
+  for (int i = 0; i < kNumSegments; ++i) {
+    const Segment s = SegmentAt(i);
+    CylinderShape& c = shapes[i];
+    c.base = joints[Index(ProximalJoint(s))];
+    const glm::dvec3 tip = joints[Index(DistalJoint(s))];
+    c.length_m = glm::length(tip - c.base);
+    c.axis = c.length_m > 0.0 ? (tip - c.base) / c.length_m : glm::dvec3(0, 1, 0);
+    const double r = 0.5 * body.diameter(s);
+    glm::dvec3 ref;
+    if (s == Segment::kTorso) {
+      ref = pose.torso_left;
+    } else {
+      // Round segments: any perpendicular basis; pick the coordinate axis least parallel to the
+      // segment so the basis is well conditioned.
+      const glm::dvec3 aa = glm::abs(c.axis);
+      ref = (aa.x <= aa.y && aa.x <= aa.z) ? glm::dvec3(1, 0, 0)
+            : (aa.y <= aa.z)               ? glm::dvec3(0, 1, 0)
+                                           : glm::dvec3(0, 0, 1);
+    }
+    glm::dvec3 u = ref - glm::dot(ref, c.axis) * c.axis;
+    if (glm::length(u) < 1e-9) u = glm::dvec3(c.axis.y, -c.axis.x, 0.0);  // degenerate input
+    c.u_axis = glm::normalize(u);
+    // v = cross(left, torso_dir): for the torso this points out of the performer's back (forward
+    // = cross(torso_left, up) in synth/camera_rig.h), the depth axis of the brief.
+    c.v_axis = glm::normalize(glm::cross(c.u_axis, c.axis));
+    c.u_radius_m = r;
+    c.v_radius_m = s == Segment::kTorso ? r * body.torso_depth_ratio : r;
+  }
+  return shapes;
+}
+
+bool IntersectCylinder(const CylinderShape& c,
+                       const glm::dvec3& origin,
+                       const glm::dvec3& direction,
+                       double t_min,
+                       double t_max,
+                       double* t,
+                       glm::dvec3* normal) {
+  // In the cylinder's scaled local frame the cross-section is the unit circle, and the map is
+  // affine, so the ray parameter t is the same in both frames.
+  const glm::dvec3 p = origin - c.base;
+  const double ox = glm::dot(p, c.u_axis) / c.u_radius_m;
+  const double oy = glm::dot(p, c.v_axis) / c.v_radius_m;
+  const double oz = glm::dot(p, c.axis);
+  const double dx = glm::dot(direction, c.u_axis) / c.u_radius_m;
+  const double dy = glm::dot(direction, c.v_axis) / c.v_radius_m;
+  const double dz = glm::dot(direction, c.axis);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Interval inside the infinite elliptic cylinder.
+  double side_in = -kInf, side_out = kInf;
+  const double a = dx * dx + dy * dy;
+  const double cc = ox * ox + oy * oy - 1.0;
+  if (a > 1e-18) {
+    const double b = ox * dx + oy * dy;  // half of the usual B
+    const double disc = b * b - a * cc;
+    if (disc < 0.0) return false;
+    const double sq = std::sqrt(disc);
+    side_in = (-b - sq) / a;
+    side_out = (-b + sq) / a;
+  } else if (cc > 0.0) {
+    return false;  // parallel to the axis and outside
+  }
+  // Interval between the two cap planes.
+  double cap_in = -kInf, cap_out = kInf;
+  if (std::abs(dz) > 1e-18) {
+    const double t0 = -oz / dz;
+    const double t1 = (c.length_m - oz) / dz;
+    cap_in = std::min(t0, t1);
+    cap_out = std::max(t0, t1);
+  } else if (oz < 0.0 || oz > c.length_m) {
+    return false;
+  }
+  const double t_in = std::max(side_in, cap_in);
+  const double t_out = std::min(side_out, cap_out);
+  if (t_in > t_out || t_in <= t_min || t_in >= t_max) return false;
+  *t = t_in;
+  if (side_in >= cap_in) {
+    const double x = ox + t_in * dx;
+    const double y = oy + t_in * dy;
+    // Normal of x^2 + y^2 = 1 mapped back by the inverse transpose of the scaling.
+    *normal = glm::normalize((x / c.u_radius_m) * c.u_axis + (y / c.v_radius_m) * c.v_axis);
+  } else {
+    *normal = dz > 0.0 ? -c.axis : c.axis;  // entering through the proximal or distal cap
+  }
+  return true;
+}
+
+namespace {
+
+// Collects the first Embree device error; the device callback may run on any thread.
+struct ErrorSink {
+  std::mutex mutex;
+  std::string error;
+};
+
+}  // namespace
+
+struct EmbreeScene::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::array<CylinderShape, kNumSegments> shapes{};
+  ErrorSink errors;
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+
+  Status TakeError(const char* what) {
+    std::lock_guard<std::mutex> lock(errors.mutex);
+    if (errors.error.empty()) return Status::Ok();
+    Status s = Internal("Embree {}: {}", what, errors.error);
+    errors.error.clear();
+    return s;
+  }
+};
+
+namespace {
+
+void ErrorCallback(void* user_ptr, RTCError code, const char* str) {
+  auto* sink = static_cast<ErrorSink*>(user_ptr);
+  std::lock_guard<std::mutex> lock(sink->mutex);
+  if (sink->error.empty()) {
+    sink->error = "error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : "");
+  }
+}
+
+void BoundsCallback(const RTCBoundsFunctionArguments* args) {
+  const auto* shapes = static_cast<const CylinderShape*>(args->geometryUserPtr);
+  glm::dvec3 lo, hi;
+  shapes[args->primID].Bounds(&lo, &hi);
+  // Widen by a float ulp-scale margin so float rounding never clips the analytic surface.
+  constexpr double kPad = 1e-5;
+  args->bounds_o->lower_x = static_cast<float>(lo.x - kPad);
+  args->bounds_o->lower_y = static_cast<float>(lo.y - kPad);
+  args->bounds_o->lower_z = static_cast<float>(lo.z - kPad);
+  args->bounds_o->upper_x = static_cast<float>(hi.x + kPad);
+  args->bounds_o->upper_y = static_cast<float>(hi.y + kPad);
+  args->bounds_o->upper_z = static_cast<float>(hi.z + kPad);
+}
+
+// rtcIntersect1 / rtcOccluded1 call these with N == 1 (we never use ray streams).
+void IntersectCallback(const RTCIntersectFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  const auto* shapes = static_cast<const CylinderShape*>(args->geometryUserPtr);
+  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+  const glm::dvec3 o(rh->ray.org_x, rh->ray.org_y, rh->ray.org_z);
+  const glm::dvec3 d(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z);
+  double t = 0.0;
+  glm::dvec3 n;
+  if (!IntersectCylinder(shapes[args->primID], o, d, rh->ray.tnear, rh->ray.tfar, &t, &n)) return;
+  rh->ray.tfar = static_cast<float>(t);
+  rh->hit.Ng_x = static_cast<float>(n.x);
+  rh->hit.Ng_y = static_cast<float>(n.y);
+  rh->hit.Ng_z = static_cast<float>(n.z);
+  rh->hit.u = 0.0f;
+  rh->hit.v = 0.0f;
+  rh->hit.primID = args->primID;
+  rh->hit.geomID = args->geomID;
+  rh->hit.instID[0] = args->context->instID[0];
+}
+
+void OccludedCallback(const RTCOccludedFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  const auto* shapes = static_cast<const CylinderShape*>(args->geometryUserPtr);
+  auto* ray = reinterpret_cast<RTCRay*>(args->ray);
+  const glm::dvec3 o(ray->org_x, ray->org_y, ray->org_z);
+  const glm::dvec3 d(ray->dir_x, ray->dir_y, ray->dir_z);
+  double t = 0.0;
+  glm::dvec3 n;
+  if (IntersectCylinder(shapes[args->primID], o, d, ray->tnear, ray->tfar, &t, &n)) {
+    ray->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded" marker
+  }
+}
+
+}  // namespace
+
+EmbreeScene::EmbreeScene(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+EmbreeScene::~EmbreeScene() = default;
+
+StatusOr<std::unique_ptr<EmbreeScene>> EmbreeScene::Create() {
+  auto impl = std::make_unique<Impl>();
+  impl->device = rtcNewDevice(nullptr);
+  if (!impl->device) {
+    return Internal("Embree rtcNewDevice failed: error {}",
+                    static_cast<int>(rtcGetDeviceError(nullptr)));
+  }
+  rtcSetDeviceErrorFunction(impl->device, ErrorCallback, &impl->errors);
+  SILMOCAP_RETURN_IF_ERROR(impl->TakeError("device"));
+  return std::unique_ptr<EmbreeScene>(new EmbreeScene(std::move(impl)));
+}
+
+Status EmbreeScene::Build(const std::array<CylinderShape, kNumSegments>& shapes) {
+  for (int i = 0; i < kNumSegments; ++i) {
+    const CylinderShape& c = shapes[i];
+    if (!(c.length_m > 0.0) || !(c.u_radius_m > 0.0) || !(c.v_radius_m > 0.0) ||
+        !std::isfinite(c.base.x + c.base.y + c.base.z)) {
+      return InvalidArgument(
+          "scene segment {}: length {} m, radii {} m / {} m: must be finite and > 0",
+          SegmentName(SegmentAt(i)), c.length_m, c.u_radius_m, c.v_radius_m);
+    }
+  }
+  impl_->shapes = shapes;
+  if (impl_->scene) {
+    rtcReleaseScene(impl_->scene);
+    impl_->scene = nullptr;
+  }
+  RTCScene scene = rtcNewScene(impl_->device);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_LOW);  // 10 primitives: build speed wins
+  RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(geom, kNumSegments);
+  rtcSetGeometryUserData(geom, impl_->shapes.data());
+  rtcSetGeometryBoundsFunction(geom, BoundsCallback, nullptr);
+  rtcSetGeometryIntersectFunction(geom, IntersectCallback);
+  rtcSetGeometryOccludedFunction(geom, OccludedCallback);
+  rtcCommitGeometry(geom);
+  rtcAttachGeometry(scene, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(scene);
+  impl_->scene = scene;
+  return impl_->TakeError("scene build");
+}
+
+SceneHit EmbreeScene::Intersect(const glm::dvec3& origin, const glm::dvec3& direction,
+                                double t_max) const {
+  SceneHit out;
+  if (!impl_->scene) return out;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = static_cast<float>(origin.x);
+  rh.ray.org_y = static_cast<float>(origin.y);
+  rh.ray.org_z = static_cast<float>(origin.z);
+  rh.ray.dir_x = static_cast<float>(direction.x);
+  rh.ray.dir_y = static_cast<float>(direction.y);
+  rh.ray.dir_z = static_cast<float>(direction.z);
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = static_cast<float>(std::min(t_max, 1e30));
+  rh.ray.time = 0.0f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
+  out.segment = static_cast<int>(rh.hit.primID);
+  out.t = rh.ray.tfar;
+  out.normal = glm::dvec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+  return out;
+}
+
+bool EmbreeScene::Occluded(const glm::dvec3& origin, const glm::dvec3& direction, double t_min,
+                           double t_max) const {
+  if (!impl_->scene) return false;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay ray;
+  ray.org_x = static_cast<float>(origin.x);
+  ray.org_y = static_cast<float>(origin.y);
+  ray.org_z = static_cast<float>(origin.z);
+  ray.dir_x = static_cast<float>(direction.x);
+  ray.dir_y = static_cast<float>(direction.y);
+  ray.dir_z = static_cast<float>(direction.z);
+  ray.tnear = static_cast<float>(t_min);
+  ray.tfar = static_cast<float>(std::min(t_max, 1e30));
+  ray.time = 0.0f;
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+  rtcOccluded1(impl_->scene, &context, &ray);
+  return ray.tfar == -std::numeric_limits<float>::infinity();
+}
+
+}  // namespace silmocap

@@ -14,27 +14,12 @@
 #include "core/body_model.h"
 #include "core/camera.h"
 #include "core/status.h"
+#include "synth/camera_rig.h"
 #include "synth/motion_source.h"
 
 namespace silmocap {
 
-struct CameraOptions {
-  CameraType type = CameraType::kOrthographic;
-  int width_px = 640;
-  int height_px = 480;
-  // Azimuth of the camera around the performer (degrees): 0 = in front of the performer's
-  // initial facing direction, 90 = at the performer's left side (the performer is seen in
-  // profile, facing image right... see synth/camera_rig.cc for the exact convention).
-  double azimuth_deg = 90.0;
-  // Perspective only: distance from the clip's mean pelvis (m), camera height above the ground
-  // (m), focal length (pixels; 0 = fit the clip's extent into the frame).
-  double distance_m = 8.0;
-  double height_m = 1.0;
-  double focal_px = 0.0;
-  // Fraction of the frame the clip's extent (all frames) fills at most (0, 1].
-  double fill = 0.8;
-  Status Validate() const;
-};
+// CameraOptions: synth/camera_rig.h (with the azimuth convention).
 
 struct RenderOptions {
   MotionOptions motion;

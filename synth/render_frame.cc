@@ -1,0 +1,250 @@
+#include "synth/render_frame.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "synth/embree_scene.h"
+#include "synth/ground_truth.h"
+#include "synth/shading.h"
+
+namespace silmocap {
+
+Status FrameRenderOptions::Validate() const {
+  if (!(noise_sigma >= 0.0 && noise_sigma <= 100.0)) {
+    return InvalidArgument("render.noise_sigma = {}: must be in [0, 100] (8-bit levels)",
+                           noise_sigma);
+  }
+  if (!(flicker >= 0.0 && flicker <= 0.5)) {
+    return InvalidArgument("render.flicker = {}: must be in [0, 0.5]", flicker);
+  }
+  if (supersampling < 1 || supersampling > 4) {
+    return InvalidArgument("render.supersampling = {}: must be in [1, 4]", supersampling);
+  }
+  if (threads < 0 || threads > 256) {
+    return InvalidArgument("render.threads = {}: must be in [0, 256] (0 = all cores)", threads);
+  }
+  return Status::Ok();
+}
+
+struct FrameRenderer::Impl {
+  CameraRig rig;
+  BodyDimensions body;
+  ImageRgb8 background;
+  FrameRenderOptions options;
+  std::unique_ptr<EmbreeScene> scene;
+  std::unique_ptr<tbb::task_arena> arena;
+};
+
+namespace {
+
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
+  bool Contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+};
+
+// Pixels whose centre rays can reach the box [lo, hi] (camera frame): the bounding rectangle of
+// its 8 projected corners (exact for a convex box under both projections), widened by a pixel.
+// The whole frame when a perspective box reaches behind the camera.
+PixelRect ProjectedRect(const Camera& cam, const glm::dvec3& lo, const glm::dvec3& hi) {
+  PixelRect full{0, 0, cam.width_px, cam.height_px};
+  double xmin = 1e30, xmax = -1e30, ymin = 1e30, ymax = -1e30;
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 p((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
+    if (cam.type == CameraType::kPerspective && p.z > -1e-3) return full;
+    const glm::dvec2 q = cam.Project(p);
+    xmin = std::min(xmin, q.x);
+    xmax = std::max(xmax, q.x);
+    ymin = std::min(ymin, q.y);
+    ymax = std::max(ymax, q.y);
+  }
+  PixelRect r;
+  r.x0 = static_cast<int>(std::clamp(std::floor(xmin) - 1.0, 0.0, 1.0 * cam.width_px));
+  r.x1 = static_cast<int>(std::clamp(std::ceil(xmax) + 1.0, 0.0, 1.0 * cam.width_px));
+  r.y0 = static_cast<int>(std::clamp(std::floor(ymin) - 1.0, 0.0, 1.0 * cam.height_px));
+  r.y1 = static_cast<int>(std::clamp(std::ceil(ymax) + 1.0, 0.0, 1.0 * cam.height_px));
+  return r;
+}
+
+// Primary ray with its origin advanced to just before the body's bounding sphere: Embree rays are
+// float, and the orthographic camera's rays start 1000 m away, where a float ulp is 60 um.
+// The result is rounded to float, exactly what Embree sees, so the part-alone coverage test
+// (analytic, same ray) reproduces Embree's hits bit for bit.
+void PrimaryRay(const Camera& cam, const glm::dvec3& centre, double radius, double px, double py,
+                glm::dvec3* origin, glm::dvec3* dir, glm::dvec3* raw_origin) {
+  cam.Ray(px, py, raw_origin, dir);
+  const double advance = std::max(0.0, glm::dot(centre - *raw_origin, *dir) - radius - 1e-3);
+  *origin = *raw_origin + advance * *dir;
+  for (int k = 0; k < 3; ++k) {
+    (*origin)[k] = static_cast<double>(static_cast<float>((*origin)[k]));
+    (*dir)[k] = static_cast<double>(static_cast<float>((*dir)[k]));
+  }
+}
+
+}  // namespace
+
+FrameRenderer::FrameRenderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+FrameRenderer::~FrameRenderer() = default;
+const CameraRig& FrameRenderer::rig() const { return impl_->rig; }
+
+StatusOr<std::unique_ptr<FrameRenderer>> FrameRenderer::Create(const CameraRig& rig,
+                                                               const BodyDimensions& body,
+                                                               ImageRgb8 background,
+                                                               const FrameRenderOptions& options) {
+  SILMOCAP_RETURN_IF_ERROR(options.Validate());
+  SILMOCAP_RETURN_IF_ERROR(body.Validate());
+  SILMOCAP_RETURN_IF_ERROR(rig.camera.Validate());
+  if (background.width != rig.camera.width_px || background.height != rig.camera.height_px ||
+      background.pixels.size() != static_cast<size_t>(background.width) * background.height * 3) {
+    return InvalidArgument("background {}x{}: must match the camera's {}x{}", background.width,
+                           background.height, rig.camera.width_px, rig.camera.height_px);
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->rig = rig;
+  impl->body = body;
+  impl->background = std::move(background);
+  impl->options = options;
+  SILMOCAP_ASSIGN_OR_RETURN(impl->scene, EmbreeScene::Create());
+  impl->arena = std::make_unique<tbb::task_arena>(
+      options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  return std::unique_ptr<FrameRenderer>(new FrameRenderer(std::move(impl)));
+}
+
+Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, RenderedFrame* out) {
+  const Camera& cam = impl_->rig.camera;
+  const FrameRenderOptions& opt = impl_->options;
+  const int w = cam.width_px, h = cam.height_px;
+  const SkeletonPose pose = CameraFromWorldPose(world_pose, cam);
+  const auto shapes = BodyCylinders(pose, impl_->body);
+  SILMOCAP_RETURN_IF_ERROR(impl_->scene->Build(shapes).WithContext(fmt::format("frame {}", frame)));
+
+  std::array<PixelRect, kNumSegments> seg_rect;
+  glm::dvec3 lo(1e30), hi(-1e30);
+  for (int i = 0; i < kNumSegments; ++i) {
+    glm::dvec3 a, b;
+    shapes[i].Bounds(&a, &b);
+    seg_rect[i] = ProjectedRect(cam, a, b);
+    lo = glm::min(lo, a);
+    hi = glm::max(hi, b);
+  }
+  const glm::dvec3 centre = 0.5 * (lo + hi);
+  const double radius = 0.5 * glm::length(hi - lo);
+  const PixelRect body_rect = opt.cull_to_body_bounds ? ProjectedRect(cam, lo, hi)
+                                                      : PixelRect{0, 0, w, h};
+
+  if (out->image.width != w || out->image.height != h) out->image = ImageRgb8(w, h);
+  if (out->mask.width != w || out->mask.height != h) out->mask = ImageGray8(w, h);
+  if (out->parts.width != w || out->parts.height != h) out->parts = ImageGray8(w, h);
+
+  const EmbreeScene& scene = *impl_->scene;
+  const ImageRgb8& bg = impl_->background;
+  const glm::dvec3 to_light = LightDirectionCamera();
+  const double gain = FlickerGain(opt.seed, frame, opt.flicker);
+  const int n = opt.supersampling;
+  const double ground_y = impl_->rig.ground_y_camera_m;
+  const double backdrop_z = impl_->rig.backdrop_z_camera_m;
+
+  // Background colour seen along a ray that missed the body, darkened where the point it sees on
+  // the ground or the backdrop has the body between it and the light.
+  auto background_colour = [&](int x, int y, const glm::dvec3& o, const glm::dvec3& d) {
+    const uint8_t* b = bg.at(x, y);
+    glm::dvec3 c(b[0], b[1], b[2]);
+    if (!opt.shadow) return c;
+    double t = 1e30;
+    if (d.y < -1e-12) t = std::min(t, (ground_y - o.y) / d.y);
+    if (d.z < -1e-12) t = std::min(t, (backdrop_z - o.z) / d.z);
+    if (t <= 0.0 || t >= 1e30) return c;
+    if (scene.Occluded(o + t * d, to_light, 1e-4)) c *= kShadowFactor;
+    return c;
+  };
+
+  const auto frame_u = static_cast<uint64_t>(frame);
+  auto render_tile = [&](const tbb::blocked_range2d<int>& tile) {
+    for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
+      for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
+        const size_t idx = static_cast<size_t>(y) * w + x;
+        const bool may_hit = body_rect.Contains(x, y);
+        glm::dvec3 o, d, raw_o;
+        PrimaryRay(cam, centre, radius, x + 0.5, y + 0.5, &o, &d, &raw_o);
+        SceneHit centre_hit;
+        if (may_hit) centre_hit = scene.Intersect(o, d);
+        out->parts.pixels[idx] = static_cast<uint8_t>(centre_hit.segment + 1);
+        out->mask.pixels[idx] = centre_hit.segment >= 0 ? 255 : 0;
+        glm::dvec3 colour(0.0);
+        if (n == 1) {
+          colour = centre_hit.segment >= 0 ? ShadeLambert(SegmentAt(centre_hit.segment),
+                                                          centre_hit.normal)
+                                           : background_colour(x, y, raw_o, d);
+        } else {
+          for (int j = 0; j < n; ++j) {
+            for (int i = 0; i < n; ++i) {
+              glm::dvec3 so, sd, sraw;
+              PrimaryRay(cam, centre, radius, x + (i + 0.5) / n, y + (j + 0.5) / n, &so, &sd,
+                         &sraw);
+              SceneHit sh;
+              if (may_hit) sh = scene.Intersect(so, sd);
+              colour += sh.segment >= 0 ? ShadeLambert(SegmentAt(sh.segment), sh.normal)
+                                        : background_colour(x, y, sraw, sd);
+            }
+          }
+          colour /= static_cast<double>(n * n);
+        }
+        colour *= gain;
+        if (opt.noise_sigma > 0.0) {
+          double n0, n1, n2, n3;
+          GaussianPair(opt.seed, frame_u, idx, 0, &n0, &n1);
+          GaussianPair(opt.seed, frame_u, idx, 1, &n2, &n3);
+          colour += opt.noise_sigma * glm::dvec3(n0, n1, n2);
+        }
+        uint8_t* p = out->image.at(x, y);
+        for (int c = 0; c < 3; ++c) {
+          p[c] = static_cast<uint8_t>(std::clamp(std::lround(colour[c]), 0L, 255L));
+        }
+      }
+    }
+  };
+
+  // Part-alone coverage (for visible_fraction): the same pixel-centre rays against each cylinder
+  // on its own, over the cylinder's projected box.
+  CoverageCounts coverage;
+  auto count_alone = [&](const tbb::blocked_range<int>& segs) {
+    for (int s = segs.begin(); s < segs.end(); ++s) {
+      int64_t count = 0;
+      const PixelRect& r = seg_rect[s];
+      for (int y = r.y0; y < r.y1; ++y) {
+        for (int x = r.x0; x < r.x1; ++x) {
+          glm::dvec3 o, d, raw_o, nrm;
+          PrimaryRay(cam, centre, radius, x + 0.5, y + 0.5, &o, &d, &raw_o);
+          double t;
+          if (IntersectCylinder(shapes[s], o, d, 0.0, 1e30, &t, &nrm)) ++count;
+        }
+      }
+      coverage.alone_px[s] = count;
+    }
+  };
+
+  impl_->arena->execute([&] {
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 16, 0, w, 64), render_tile);
+    tbb::parallel_for(tbb::blocked_range<int>(0, kNumSegments, 1), count_alone);
+  });
+
+  for (int y = body_rect.y0; y < body_rect.y1; ++y) {
+    for (int x = body_rect.x0; x < body_rect.x1; ++x) {
+      const int label = out->parts.at(x, y);
+      if (label > 0) ++coverage.visible_px[label - 1];
+    }
+  }
+  const int64_t in_rect = static_cast<int64_t>(body_rect.x1 - body_rect.x0) *
+                          std::max(0, body_rect.y1 - body_rect.y0);
+  out->primary_rays = std::max<int64_t>(0, in_rect) * n * n;
+  out->truth = ComputeFrameTruth(frame, pose, impl_->body, cam, coverage);
+  return Status::Ok();
+}
+
+}  // namespace silmocap

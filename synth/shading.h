@@ -1,0 +1,42 @@
+// Body shading, lighting and sensor effects of the synthetic renderer, all deterministic.
+//
+// Colours: each of the 10 parts has its own saturated mid-tone (documented in shading.cc), so
+// parts differ from each other and from the low-saturation photographs and procedural textures
+// used as backgrounds. Lambert shading under one directional light plus ambient.
+//
+// Randomness (sensor noise, flicker) comes from a counter-based hash of (seed, frame, pixel,
+// stream), never from a shared generator, so images are byte-identical for any thread count.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "core/body_model.h"
+
+namespace silmocap {
+
+// Albedo of a part, 8-bit sRGB-ish values (R, G, B).
+std::array<uint8_t, 3> PartColor(Segment s);
+
+// Unit direction toward the directional light, camera frame: from above, in front of the
+// performer (toward the camera) and from image left, so the cast shadow falls down-right.
+glm::dvec3 LightDirectionCamera();
+inline constexpr double kAmbient = 0.35;       // ambient fraction of the albedo
+inline constexpr double kShadowFactor = 0.55;  // background brightness inside the cast shadow
+
+// Lambert: albedo * (ambient + (1 - ambient) * max(0, n . l)), as linear 0..255 floats.
+glm::dvec3 ShadeLambert(Segment s, const glm::dvec3& normal_camera);
+
+// 64-bit hash of the four counters (SplitMix64 finaliser chained over the inputs).
+uint64_t HashCounters(uint64_t seed, uint64_t frame, uint64_t pixel, uint64_t stream);
+// Uniform in (0, 1) from the hash's top 53 bits.
+double UniformFromHash(uint64_t h);
+// Two independent standard normals from (seed, frame, pixel, stream) by Box-Muller.
+void GaussianPair(uint64_t seed, uint64_t frame, uint64_t pixel, uint64_t stream, double* n0,
+                  double* n1);
+// Per-frame illumination gain, uniform in [1 - flicker, 1 + flicker] (1 when flicker = 0).
+double FlickerGain(uint64_t seed, int frame, double flicker);
+
+}  // namespace silmocap
