@@ -1,1 +1,68 @@
-// placeholder: filled by its owner
+#include "solver/angle_search.h"
+
+#include <cmath>
+
+namespace silmocap {
+
+Status IntervalSearchOptions::Validate() const {
+  if (divisions < 2) return InvalidArgument("divisions = {}: must be >= 2", divisions);
+  if (!(min_step > 0.0) || !std::isfinite(min_step)) {
+    return InvalidArgument("min_step = {}: must be finite and > 0", min_step);
+  }
+  return Status::Ok();
+}
+
+IntervalSearchSummary SearchInterval(double start, double end, const IntervalSearchOptions& options,
+                                     const std::function<double(double)>& score) {
+  SILMOCAP_CHECK(options.Validate().ok());
+  SILMOCAP_CHECK(start < end);
+  // Appendix A, Algorithm 1 / 6, line by line.
+  IntervalSearchSummary summary;
+  double interval = end - start;
+  double step = interval / options.divisions;
+  double best = 0.5 * (start + end);
+  double best_similarity = 0.0;
+  summary.best_value = best;
+  // A tiny tolerance on the inner comparison so that floating-point drift in
+  // `value += step` does not drop the interval's end point (the pseudocode works on exact values).
+  const double eps = 1e-9 * (end - start);
+  while (interval > options.min_step) {
+    ++summary.iterations;
+    double begin = best - interval / 2.0;
+    if (begin < start) begin = start;
+    double finish = best + interval / 2.0;
+    if (finish > end) finish = end;
+    // "if stepAngle is 0 then stepAngle <- minimumStepAngle" (it never is with real arithmetic,
+    // but a vanishing step would loop forever).
+    if (!(step > 0.0)) step = options.min_step;
+    // The best value found so far is kept across iterations (maximumSimilarity is not reset),
+    // so a later, narrower pass only replaces it with a strictly better hypothesis.
+    for (double value = begin; value <= finish + eps; value += step) {
+      const double s = score(value);
+      ++summary.evaluations;
+      if (s > best_similarity) {
+        best_similarity = s;
+        best = value;
+      }
+    }
+    interval = 2.0 * (interval / options.divisions);
+    step = 2.0 * (step / options.divisions);
+  }
+  summary.best_value = best;
+  summary.best_similarity = best_similarity;
+  return summary;
+}
+
+IntervalSearchSummary SearchAngle(double start_deg, double end_deg,
+                                  const IntervalSearchOptions& options,
+                                  const std::function<double(double)>& score) {
+  return SearchInterval(start_deg, end_deg, options, score);
+}
+
+IntervalSearchSummary SearchRatio(const IntervalSearchOptions& options,
+                                  const std::function<double(double)>& score) {
+  // Algorithm 6: startRatio 0, endRatio 1.
+  return SearchInterval(0.0, 1.0, options, score);
+}
+
+}  // namespace silmocap

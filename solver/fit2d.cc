@@ -1,1 +1,582 @@
-// placeholder: filled by its owner
+// The paper's 2D pose extraction (Sec. 3.3, Appendix A). Pipeline, in the paper's order:
+// normalise -> torso position (Table 1 ratios, horizontal middle) -> torso angle (Algorithm 1,
+// torso + head) -> torso foreshortening and width ratio (Algorithm 6) -> head angle (Algorithm 1)
+// and foreshortening -> arm and lower-leg angles by contour analysis (Algorithms 2-5) -> upper
+// legs (Algorithm 1, upper + lower leg) -> limb foreshortening (Algorithm 6) -> optional local
+// refinement (beyond the paper, Fit2dOptions::refine_passes).
+#include "solver/fit2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "solver/angle_search.h"
+#include "solver/contour_analysis.h"
+#include "solver/model_drawer.h"
+#include "solver/similarity.h"
+
+namespace silmocap {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kModelHeightM = 1.75;
+
+// Image-plane direction of angle a (0 = right, 90 = up, CCW) in pixel coordinates (y down).
+glm::dvec2 Dir(double a_deg) {
+  return {std::cos(a_deg * kDegToRad), -std::sin(a_deg * kDegToRad)};
+}
+
+// |cos yaw| of the torso from its horizontal foreshortening: an elliptic cross-section with
+// width w and depth d*w projects to width w * sqrt(cos^2 + d^2 sin^2) (Sec. 3.4), so
+// cos^2 = (r^2 - d^2) / (1 - d^2). A negative ratio means "not measured" (facing the camera).
+double LateralFactor(double width_ratio, double depth_ratio) {
+  if (width_ratio < 0.0) return 1.0;
+  if (depth_ratio >= 1.0) return 1.0;  // round torso: yaw is invisible
+  const double d2 = depth_ratio * depth_ratio;
+  const double c2 = (width_ratio * width_ratio - d2) / (1.0 - d2);
+  return std::sqrt(std::clamp(c2, 0.0, 1.0));
+}
+
+ModelRect SegmentRect(const Pose2d& pose, const BodyDimensions& body, double s, Segment seg) {
+  ModelRect r;
+  r.a = pose.joints_px[Index(ProximalJoint(seg))];
+  r.b = pose.joints_px[Index(DistalJoint(seg))];
+  r.width_px = body.diameter(seg) * s;
+  if (seg == Segment::kTorso && pose.torso_width_ratio >= 0.0) r.width_px *= pose.torso_width_ratio;
+  return r;
+}
+
+// Scores hypotheses against the normalised silhouette. The parts already fitted ("static") are
+// drawn once into `static_model_` with per-row counts cached; a hypothesis only redraws the
+// moving segments on their own rows, and S of the full model follows from the cached totals
+// (Sec. 3.3.1's S over the whole silhouette, not a cropped fragment: see FitPose2d).
+class Scorer {
+ public:
+  Scorer(const BitMask& silhouette, bool bitpacked)
+      : sil_(silhouette), bitpacked_(bitpacked), static_model_(silhouette.width, silhouette.height),
+        row_counts_(silhouette.height), row_buf_(silhouette.words_per_row) {
+    if (!bitpacked_) {
+      sil8_ = UnpackMask(silhouette);
+      canvas8_ = ImageGray8(silhouette.width, silhouette.height);
+    }
+    SetStatic({});
+  }
+
+  void SetStatic(const std::vector<ModelRect>& rects) {
+    static_rects_ = rects;
+    static_model_.Clear();
+    for (const ModelRect& r : rects) DrawRect(r, &static_model_);
+    total_ = OverlapCounts{};
+    for (int y = 0; y < sil_.height; ++y) {
+      row_counts_[y] = CountRow(sil_.row(y), static_model_.row(y), sil_.words_per_row);
+      total_ += row_counts_[y];
+    }
+  }
+
+  double Score(const std::vector<ModelRect>& moving) {
+    ++evaluations_;
+    if (!bitpacked_) return ScorePlain(moving);
+    int y0 = sil_.height, y1 = 0;
+    for (const ModelRect& r : moving) {
+      int a = 0, b = 0;
+      RectRowRange(r, &a, &b);
+      if (a >= b) continue;
+      y0 = std::min(y0, a);
+      y1 = std::max(y1, b);
+    }
+    y0 = std::max(y0, 0);
+    y1 = std::min(y1, sil_.height);
+    OverlapCounts c = total_;
+    const int words = sil_.words_per_row;
+    for (int y = y0; y < y1; ++y) {
+      std::copy(static_model_.row(y), static_model_.row(y) + words, row_buf_.begin());
+      for (const ModelRect& r : moving) DrawRectRow(r, y, sil_.width, row_buf_.data());
+      c -= row_counts_[y];
+      c += CountRow(sil_.row(y), row_buf_.data(), words);
+    }
+    return SimilarityFromCounts(c);
+  }
+
+  int evaluations() const { return evaluations_; }
+
+ private:
+  // The plain reference: redraw everything into bytes, count every pixel.
+  double ScorePlain(const std::vector<ModelRect>& moving) {
+    std::fill(canvas8_.pixels.begin(), canvas8_.pixels.end(), 0);
+    for (const ModelRect& r : static_rects_) DrawRect(r, &canvas8_);
+    for (const ModelRect& r : moving) DrawRect(r, &canvas8_);
+    return Similarity8(sil8_, canvas8_);
+  }
+
+  const BitMask& sil_;
+  bool bitpacked_;
+  BitMask static_model_;
+  std::vector<OverlapCounts> row_counts_;
+  OverlapCounts total_;
+  std::vector<uint64_t> row_buf_;
+  std::vector<ModelRect> static_rects_;
+  ImageGray8 sil8_, canvas8_;
+  int evaluations_ = 0;
+};
+
+struct Bbox {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive
+  bool empty() const { return x1 < x0; }
+};
+
+Bbox MaskBbox(const ImageGray8& mask) {
+  Bbox b{mask.width, mask.height, -1, -1};
+  for (int y = 0; y < mask.height; ++y) {
+    const uint8_t* row = &mask.pixels[static_cast<size_t>(y) * mask.width];
+    for (int x = 0; x < mask.width; ++x) {
+      if (row[x] == 0) continue;
+      b.x0 = std::min(b.x0, x);
+      b.x1 = std::max(b.x1, x);
+      b.y0 = std::min(b.y0, y);
+      b.y1 = std::max(b.y1, y);
+    }
+  }
+  return b;
+}
+
+// The fit's working state in normalised pixels.
+class Fitter {
+ public:
+  Fitter(const BitMask& sil, const Fit2dOptions& o, double top_y, double height_px)
+      : sil_(sil), o_(o), scorer_(sil, o.use_bitpacked), top_y_(top_y), h_(height_px),
+        body_(Table1Body(kModelHeightM, o.torso_depth_ratio)), s_(height_px / kModelHeightM) {
+    for (auto& e : seg_) e = SegmentEstimate{};
+    seg_[Index(Segment::kTorso)].angle_deg = 90.0;
+    seg_[Index(Segment::kHead)].angle_deg = 90.0;
+    for (Segment l : kLimbSegments) seg_[Index(l)].angle_deg = 270.0;
+  }
+
+  Pose2d Run(Fit2dSummary* summary);
+
+ private:
+  double Len(Segment seg) const { return body_.length(seg) * s_; }
+  Pose2d Compose() const {
+    return ComposePose2d(pelvis_, h_, seg_, width_ratio_, o_.torso_depth_ratio);
+  }
+  std::vector<ModelRect> Rects(const Pose2d& p, std::initializer_list<Segment> segs) const {
+    std::vector<ModelRect> out;
+    for (Segment seg : segs) out.push_back(SegmentRect(p, body_, s_, seg));
+    return out;
+  }
+  // Makes every segment in `fixed` static.
+  void Freeze(std::initializer_list<Segment> fixed) {
+    for (Segment seg : fixed) frozen_[Index(seg)] = true;
+    const Pose2d p = Compose();
+    std::vector<ModelRect> rects;
+    for (int i = 0; i < kNumSegments; ++i) {
+      if (frozen_[i]) rects.push_back(SegmentRect(p, body_, s_, SegmentAt(i)));
+    }
+    scorer_.SetStatic(rects);
+  }
+  IntervalSearchOptions AngleOpts() const {
+    return {o_.angle_divisions, o_.min_step_angle_deg};
+  }
+  IntervalSearchOptions RatioOpts(double length_px) const {
+    // Algorithm 6: minimumStepRatio = 1 / length (the segment's length in pixels), unless set.
+    const double step = o_.min_step_ratio > 0.0 ? o_.min_step_ratio : 1.0 / std::max(length_px, 1.0);
+    return {o_.foreshortening_divisions, step};
+  }
+  // Algorithm 1 on the angle of `seg` (moving together with `carried`, whose angles are kept
+  // relative to the image, e.g. the lower leg found by contour analysis).
+  void SearchSegmentAngle(Segment seg, std::initializer_list<Segment> moving, double lo, double hi,
+                          bool carry_angle = false, Segment carried = Segment::kHead) {
+    auto score = [&](double a) {
+      seg_[Index(seg)].angle_deg = a;
+      if (carry_angle) seg_[Index(carried)].angle_deg = a;
+      return scorer_.Score(Rects(Compose(), moving));
+    };
+    const IntervalSearchSummary r = SearchAngle(lo, hi, AngleOpts(), score);
+    seg_[Index(seg)].angle_deg = r.best_value;
+    if (carry_angle) seg_[Index(carried)].angle_deg = r.best_value;
+  }
+  // Algorithm 6 on the length ratio of `seg`, with `moving` drawn (the segment and whatever hangs
+  // off its distal end, as in Fig. 3(d)(e)).
+  void SearchSegmentRatio(Segment seg, std::initializer_list<Segment> moving) {
+    auto score = [&](double r) {
+      seg_[Index(seg)].foreshortening = r;
+      return scorer_.Score(Rects(Compose(), moving));
+    };
+    const IntervalSearchSummary r = SearchRatio(RatioOpts(Len(seg)), score);
+    seg_[Index(seg)].foreshortening = r.best_value;
+  }
+  double TorsoX() const;
+  void FitArms();
+  void FitLegs(Fit2dSummary* summary);
+  void Refine();
+
+  const BitMask& sil_;
+  const Fit2dOptions& o_;
+  Scorer scorer_;
+  double top_y_, h_;
+  BodyDimensions body_;
+  double s_;  // normalised pixels per metre
+  glm::dvec2 pelvis_{0.0, 0.0};
+  double width_ratio_ = -1.0;
+  std::array<SegmentEstimate, kNumSegments> seg_{};
+  std::array<bool, kNumSegments> frozen_{};
+};
+
+// Interpretation of "the horizontal middle point of the silhouette": the middle of the
+// bounding box moves with a spread arm or leg, so we take, on every scan line between the neck
+// and the pelvis rows, the middle of the longest run (the torso is the widest part there; an arm
+// held away from the body forms its own run, one hanging against the body widens the run on one
+// side only on some rows), and use the median over those lines.
+double Fitter::TorsoX() const {
+  const int y0 = static_cast<int>(std::floor(top_y_ + h_ * 25.0 / 175.0));
+  const int y1 = static_cast<int>(std::ceil(top_y_ + h_ * 77.0 / 175.0));
+  std::vector<double> mids;
+  for (int y = y0; y < y1; ++y) {
+    const std::vector<ScanRun> runs = RowRuns(sil_, y);
+    const ScanRun* best = nullptr;
+    for (const ScanRun& r : runs) {
+      if (best == nullptr || r.x_end - r.x_begin > best->x_end - best->x_begin) best = &r;
+    }
+    if (best != nullptr) mids.push_back(0.5 * (best->x_begin + best->x_end + 1.0));
+  }
+  if (mids.empty()) return 0.5 * sil_.width;
+  std::sort(mids.begin(), mids.end());
+  const size_t m = mids.size() / 2;
+  return mids.size() % 2 == 1 ? mids[m] : 0.5 * (mids[m - 1] + mids[m]);
+}
+
+void Fitter::FitArms() {
+  const Pose2d p = Compose();
+  const ModelRect torso = SegmentRect(p, body_, s_, Segment::kTorso);
+  int ty0 = 0, ty1 = 0;
+  RectRowRange(torso, &ty0, &ty1);
+  // Arm region: from the top of the silhouette (a raised arm) down to the pelvis row; below it
+  // the legs would be taken for arms.
+  const int y0 = static_cast<int>(std::floor(top_y_));
+  const int y1 = static_cast<int>(std::ceil(p.joints_px[Index(Joint::kPelvis)].y));
+  std::vector<double> left_edge, right_edge;
+  for (int y = y0; y < y1; ++y) {
+    // Rows above or below the torso use the torso's span on its nearest row.
+    const int yy = std::clamp(y, ty0, std::max(ty0, ty1 - 1));
+    int x0 = 0, x1 = 0;
+    if (!RectRowSpan(torso, yy, &x0, &x1)) {
+      x0 = x1 = static_cast<int>(std::lround(pelvis_.x));
+    }
+    left_edge.push_back(x0);
+    right_edge.push_back(x1 + 1.0);
+  }
+  struct Side {
+    bool left;
+    Segment upper, lower;
+    Joint shoulder;
+  };
+  for (const Side side : {Side{true, Segment::kLeftUpperArm, Segment::kLeftLowerArm,
+                               Joint::kLeftShoulder},
+                          Side{false, Segment::kRightUpperArm, Segment::kRightLowerArm,
+                               Joint::kRightShoulder}}) {
+    const ContourCurve curve =
+        ExtractArmCurve(sil_, y0, y1, side.left ? left_edge : right_edge, side.left);
+    SegmentEstimate& up = seg_[Index(side.upper)];
+    SegmentEstimate& lo = seg_[Index(side.lower)];
+    if (static_cast<int>(curve.size()) < o_.min_arm_curve_rows) {
+      // Occlusion rule: no arm outside the torso -> it lies over (or behind) the torso; lay it
+      // along the torso, pointing down, at full length.
+      up.angle_deg = lo.angle_deg = std::fmod(seg_[Index(Segment::kTorso)].angle_deg + 180.0, 360.0);
+      up.occluded = lo.occluded = true;
+      continue;
+    }
+    const ArmAngles a = FindArmAngles(curve, p.joints_px[Index(side.shoulder)],
+                                      o_.min_corner_distance, o_.min_corner_angle_diff_deg);
+    up.angle_deg = a.upper_deg;
+    lo.angle_deg = a.lower_deg;
+  }
+  // Foreshortening of the arms (Fig. 3(e)): the upper arm with the lower arm hanging off it, then
+  // the lower arm alone. Occluded arms keep ratio 1: S cannot see them.
+  for (const auto& [upper, lower] : {std::pair{Segment::kLeftUpperArm, Segment::kLeftLowerArm},
+                                     std::pair{Segment::kRightUpperArm, Segment::kRightLowerArm}}) {
+    if (seg_[Index(upper)].occluded) continue;
+    SearchSegmentRatio(upper, {upper, lower});
+    SearchSegmentRatio(lower, {upper, lower});
+  }
+  Freeze({Segment::kLeftUpperArm, Segment::kLeftLowerArm, Segment::kRightUpperArm,
+          Segment::kRightLowerArm});
+}
+
+void Fitter::FitLegs(Fit2dSummary* summary) {
+  // Lower-leg region: from the model knee row (Table 1: 25 + 52 + 46 of 175 from the top) to the
+  // bottom of the silhouette.
+  const int y0 = static_cast<int>(std::floor(top_y_ + h_ * 123.0 / 175.0));
+  const int y1 = static_cast<int>(std::ceil(top_y_ + h_));
+  const LowerLegScan scan = ScanLowerLegs(sil_, y0, y1, body_.diameter(Segment::kLeftLowerLeg) * s_);
+  auto leg_angle = [&](const ContourCurve& c) {
+    if (c.empty()) return 270.0;
+    // Orient away from a point above the curve's first line (the knee side).
+    const ScanRun& f = c.front();
+    return FindAngle(c, {0.5 * (f.x_begin + f.x_end + 1.0), f.y - h_});
+  };
+  double left = leg_angle(scan.left_curve);
+  double right = leg_angle(scan.right_curve);
+  // Algorithm 2's tail: Algorithm 5 on the line lists, then the swap.
+  const bool crossed = LowerLegsCross(scan.left_lines, scan.right_lines);
+  if (crossed) std::swap(left, right);
+  if (summary != nullptr) summary->legs_crossed = crossed;
+  seg_[Index(Segment::kLeftLowerLeg)].angle_deg = left;
+  seg_[Index(Segment::kRightLowerLeg)].angle_deg = right;
+  const bool merged = !scan.left_lines.empty() &&
+                      scan.merged_rows > o_.max_merged_leg_fraction * scan.left_lines.size();
+  seg_[Index(Segment::kLeftLowerLeg)].occluded = merged;
+  seg_[Index(Segment::kRightLowerLeg)].occluded = merged;
+
+  // Upper legs by Algorithm 1 with the lower leg attached at its contour angle (Fig. 3(b)(c)).
+  SearchSegmentAngle(Segment::kLeftUpperLeg, {Segment::kLeftUpperLeg, Segment::kLeftLowerLeg},
+                     o_.limits.hip_min_deg, o_.limits.hip_max_deg);
+  Freeze({Segment::kLeftUpperLeg, Segment::kLeftLowerLeg});
+  frozen_[Index(Segment::kLeftUpperLeg)] = frozen_[Index(Segment::kLeftLowerLeg)] = false;
+  SearchSegmentAngle(Segment::kRightUpperLeg, {Segment::kRightUpperLeg, Segment::kRightLowerLeg},
+                     o_.limits.hip_min_deg, o_.limits.hip_max_deg);
+  // Foreshortening of each leg segment, the other leg static.
+  for (const auto& [upper, lower, other_u, other_l] :
+       {std::tuple{Segment::kLeftUpperLeg, Segment::kLeftLowerLeg, Segment::kRightUpperLeg,
+                   Segment::kRightLowerLeg},
+        std::tuple{Segment::kRightUpperLeg, Segment::kRightLowerLeg, Segment::kLeftUpperLeg,
+                   Segment::kLeftLowerLeg}}) {
+    Freeze({other_u, other_l});
+    frozen_[Index(other_u)] = frozen_[Index(other_l)] = false;
+    SearchSegmentRatio(upper, {upper, lower});
+    SearchSegmentRatio(lower, {upper, lower});
+  }
+}
+
+// Beyond the paper (Fit2dOptions::refine_passes): coordinate search on the full-model S over the
+// head and limb angles, each tried at +-step with the step halved four times. Only strict
+// improvements are accepted, so S never decreases.
+void Fitter::Refine() {
+  static constexpr std::array<Segment, 9> kRefined = {
+      Segment::kHead,         Segment::kLeftUpperArm,  Segment::kLeftLowerArm,
+      Segment::kRightUpperArm, Segment::kRightLowerArm, Segment::kLeftUpperLeg,
+      Segment::kLeftLowerLeg,  Segment::kRightUpperLeg, Segment::kRightLowerLeg};
+  scorer_.SetStatic({});
+  auto all_rects = [&]() {
+    const Pose2d p = Compose();
+    std::vector<ModelRect> r;
+    for (int i = 0; i < kNumSegments; ++i) r.push_back(SegmentRect(p, body_, s_, SegmentAt(i)));
+    return r;
+  };
+  double best = scorer_.Score(all_rects());
+  for (int pass = 0; pass < o_.refine_passes; ++pass) {
+    for (double step = o_.refine_step_deg; step >= o_.refine_step_deg / 8.0 - 1e-12; step *= 0.5) {
+      for (Segment seg : kRefined) {
+        SegmentEstimate& e = seg_[Index(seg)];
+        if (e.occluded) continue;
+        const double a0 = e.angle_deg;
+        double best_a = a0;
+        for (double da : {-step, step}) {
+          e.angle_deg = a0 + da;
+          if (seg == Segment::kHead &&
+              (e.angle_deg < o_.limits.neck_min_deg || e.angle_deg > o_.limits.neck_max_deg)) {
+            continue;
+          }
+          const double sc = scorer_.Score(all_rects());
+          if (sc > best) {
+            best = sc;
+            best_a = e.angle_deg;
+          }
+        }
+        e.angle_deg = std::fmod(best_a + 360.0, 360.0);
+      }
+    }
+  }
+}
+
+Pose2d Fitter::Run(Fit2dSummary* summary) {
+  // Torso position: y from the Table 1 ratios (pelvis at 77/175 of the height from the top; the
+  // neck follows at 25/175 through the torso length), x from the silhouette's middle.
+  pelvis_ = {0.0, top_y_ + h_ * 77.0 / 175.0};
+  pelvis_.x = TorsoX();
+
+  // Torso angle (Algorithm 1, Fig. 3(a)): torso and head drawn together, the head along the
+  // torso, pivoting at the pelvis, within the waist limits.
+  SearchSegmentAngle(Segment::kTorso, {Segment::kTorso, Segment::kHead}, o_.limits.waist_min_deg,
+                     o_.limits.waist_max_deg, /*carry_angle=*/true, Segment::kHead);
+  // Torso foreshortening (Fig. 3(d)): the torso length ratio, the head riding on the neck.
+  SearchSegmentRatio(Segment::kTorso, {Segment::kTorso, Segment::kHead});
+  // Horizontal foreshortening (Sec. 3.4): Algorithm 6 on the torso width. Interpretation: the
+  // paper names the measure but not its algorithm; we run Algorithm 6 with the ratio scaling the
+  // drawn width instead of the length, minimumStepRatio = 1 / width.
+  {
+    auto score = [&](double r) {
+      width_ratio_ = r;
+      return scorer_.Score(Rects(Compose(), {Segment::kTorso, Segment::kHead}));
+    };
+    const double width_px = body_.diameter(Segment::kTorso) * s_;
+    width_ratio_ = SearchRatio(RatioOpts(width_px), score).best_value;
+  }
+  // Head angle (Algorithm 1, neck limits) and foreshortening, the torso static.
+  Freeze({Segment::kTorso});
+  SearchSegmentAngle(Segment::kHead, {Segment::kHead}, o_.limits.neck_min_deg,
+                     o_.limits.neck_max_deg);
+  SearchSegmentRatio(Segment::kHead, {Segment::kHead});
+  Freeze({Segment::kHead});
+
+  FitArms();
+  FitLegs(summary);
+
+  auto full_score = [&]() {
+    scorer_.SetStatic({});
+    const Pose2d p = Compose();
+    std::vector<ModelRect> r;
+    for (int i = 0; i < kNumSegments; ++i) r.push_back(SegmentRect(p, body_, s_, SegmentAt(i)));
+    return scorer_.Score(r);
+  };
+  const double before = full_score();
+  if (o_.refine_passes > 0) Refine();
+  Pose2d out = Compose();
+  out.score = full_score();
+  if (summary != nullptr) {
+    summary->score_before_refine = before;
+    summary->evaluations = scorer_.evaluations();
+  }
+  return out;
+}
+
+}  // namespace
+
+Status Fit2dOptions::Validate() const {
+  if (normalized_height_px < 50 || normalized_height_px > 2000) {
+    return InvalidArgument("fit2d.normalized_height_px = {}: must be in [50, 2000]",
+                           normalized_height_px);
+  }
+  if (angle_divisions < 2) {
+    return InvalidArgument("fit2d.angle_divisions = {}: must be >= 2", angle_divisions);
+  }
+  if (!(min_step_angle_deg > 0.0) || !std::isfinite(min_step_angle_deg)) {
+    return InvalidArgument("fit2d.min_step_angle_deg = {}: must be finite and > 0",
+                           min_step_angle_deg);
+  }
+  if (foreshortening_divisions < 2) {
+    return InvalidArgument("fit2d.foreshortening_divisions = {}: must be >= 2",
+                           foreshortening_divisions);
+  }
+  if (!(min_step_ratio >= 0.0 && min_step_ratio < 1.0)) {
+    return InvalidArgument("fit2d.min_step_ratio = {}: must be in [0, 1) (0 = 1 / length)",
+                           min_step_ratio);
+  }
+  if (min_corner_distance < 1) {
+    return InvalidArgument("fit2d.min_corner_distance = {}: must be >= 1", min_corner_distance);
+  }
+  if (!(min_corner_angle_diff_deg >= 0.0 && min_corner_angle_diff_deg <= 180.0)) {
+    return InvalidArgument("fit2d.min_corner_angle_diff_deg = {}: must be in [0, 180]",
+                           min_corner_angle_diff_deg);
+  }
+  SILMOCAP_RETURN_IF_ERROR(limits.Validate().WithContext("fit2d.limits"));
+  if (!(torso_depth_ratio > 0.0 && torso_depth_ratio <= 1.0)) {
+    return InvalidArgument("fit2d.torso_depth_ratio = {}: must be in (0, 1]", torso_depth_ratio);
+  }
+  if (min_arm_curve_rows < 1) {
+    return InvalidArgument("fit2d.min_arm_curve_rows = {}: must be >= 1", min_arm_curve_rows);
+  }
+  if (!(max_merged_leg_fraction >= 0.0 && max_merged_leg_fraction <= 1.0)) {
+    return InvalidArgument("fit2d.max_merged_leg_fraction = {}: must be in [0, 1]",
+                           max_merged_leg_fraction);
+  }
+  if (refine_passes < 0) {
+    return InvalidArgument("fit2d.refine_passes = {}: must be >= 0", refine_passes);
+  }
+  if (!(refine_step_deg > 0.0 && refine_step_deg <= 90.0)) {
+    return InvalidArgument("fit2d.refine_step_deg = {}: must be in (0, 90]", refine_step_deg);
+  }
+  return Status::Ok();
+}
+
+Pose2d ComposePose2d(glm::dvec2 pelvis_px, double height_px,
+                     const std::array<SegmentEstimate, kNumSegments>& segments,
+                     double torso_width_ratio, double torso_depth_ratio) {
+  const BodyDimensions body = Table1Body(kModelHeightM, torso_depth_ratio);
+  const double s = height_px / kModelHeightM;
+  Pose2d p;
+  p.image_sided = true;
+  p.segments = segments;
+  p.torso_width_ratio = torso_width_ratio;
+  p.height_px = height_px;
+  auto& j = p.joints_px;
+  auto seg_vec = [&](Segment seg) {
+    const SegmentEstimate& e = segments[Index(seg)];
+    return Dir(e.angle_deg) * (body.length(seg) * s * e.foreshortening);
+  };
+  const double torso_a = segments[Index(Segment::kTorso)].angle_deg;
+  // "Left" = image left: for an upright torso (90 deg) that is the direction 90 deg CCW of it.
+  const glm::dvec2 left = Dir(torso_a + 90.0);
+  const double lateral = LateralFactor(torso_width_ratio, torso_depth_ratio);
+  j[Index(Joint::kPelvis)] = pelvis_px;
+  j[Index(Joint::kNeck)] = pelvis_px + seg_vec(Segment::kTorso);
+  j[Index(Joint::kHeadTop)] = j[Index(Joint::kNeck)] + seg_vec(Segment::kHead);
+  j[Index(Joint::kLeftShoulder)] = j[Index(Joint::kNeck)] + left * (body.shoulder_offset_m * s * lateral);
+  j[Index(Joint::kRightShoulder)] = j[Index(Joint::kNeck)] - left * (body.shoulder_offset_m * s * lateral);
+  j[Index(Joint::kLeftHip)] = pelvis_px + left * (body.hip_offset_m * s * lateral);
+  j[Index(Joint::kRightHip)] = pelvis_px - left * (body.hip_offset_m * s * lateral);
+  j[Index(Joint::kLeftElbow)] = j[Index(Joint::kLeftShoulder)] + seg_vec(Segment::kLeftUpperArm);
+  j[Index(Joint::kLeftWrist)] = j[Index(Joint::kLeftElbow)] + seg_vec(Segment::kLeftLowerArm);
+  j[Index(Joint::kRightElbow)] = j[Index(Joint::kRightShoulder)] + seg_vec(Segment::kRightUpperArm);
+  j[Index(Joint::kRightWrist)] = j[Index(Joint::kRightElbow)] + seg_vec(Segment::kRightLowerArm);
+  j[Index(Joint::kLeftKnee)] = j[Index(Joint::kLeftHip)] + seg_vec(Segment::kLeftUpperLeg);
+  j[Index(Joint::kLeftAnkle)] = j[Index(Joint::kLeftKnee)] + seg_vec(Segment::kLeftLowerLeg);
+  j[Index(Joint::kRightKnee)] = j[Index(Joint::kRightHip)] + seg_vec(Segment::kRightUpperLeg);
+  j[Index(Joint::kRightAnkle)] = j[Index(Joint::kRightKnee)] + seg_vec(Segment::kRightLowerLeg);
+  return p;
+}
+
+void DrawPose2dModel(const Pose2d& pose, double torso_depth_ratio, ImageGray8* canvas) {
+  const BodyDimensions body = Table1Body(kModelHeightM, torso_depth_ratio);
+  const double s = pose.height_px / kModelHeightM;
+  for (int i = 0; i < kNumSegments; ++i) DrawRect(SegmentRect(pose, body, s, SegmentAt(i)), canvas);
+}
+
+StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options) {
+  return FitPose2d(mask, options, nullptr);
+}
+
+StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
+                           Fit2dSummary* summary) {
+  SILMOCAP_RETURN_IF_ERROR(options.Validate());
+  if (mask.width <= 0 || mask.height <= 0 ||
+      mask.pixels.size() != static_cast<size_t>(mask.width) * mask.height) {
+    return InvalidArgument("fit2d: mask of {}x{} with {} bytes: not a valid image", mask.width,
+                           mask.height, mask.pixels.size());
+  }
+  const Bbox box = MaskBbox(mask);
+  if (box.empty()) return FailedPrecondition("fit2d: no performer (empty silhouette mask)");
+
+  // Normalisation (Sec. 4: "we normalize the silhouette to a fixed size"): crop to the bounding
+  // box, scale (aspect kept) so its height is normalized_height_px, pad on every side so model
+  // parts that stick out of the silhouette are counted (negative error n). Nearest-neighbour
+  // sampling at the normalised pixel centres.
+  const int h_n = options.normalized_height_px;
+  const double box_h = box.y1 - box.y0 + 1.0;
+  const double box_w = box.x1 - box.x0 + 1.0;
+  const double k = h_n / box_h;  // normalised pixels per image pixel
+  const int pad = static_cast<int>(std::ceil(0.25 * h_n));
+  const int w_n = static_cast<int>(std::ceil(box_w * k)) + 2 * pad;
+  BitMask sil(w_n, h_n + 2 * pad);
+  for (int v = pad; v < pad + h_n; ++v) {
+    const int y = std::min(box.y1, box.y0 + static_cast<int>((v - pad + 0.5) / k));
+    const uint8_t* row = &mask.pixels[static_cast<size_t>(y) * mask.width];
+    for (int u = pad; u < w_n - pad; ++u) {
+      const int x = std::min(box.x1, box.x0 + static_cast<int>((u - pad + 0.5) / k));
+      if (row[x] != 0) sil.Set(u, v);
+    }
+  }
+
+  Fitter fitter(sil, options, pad, h_n);
+  Pose2d p = fitter.Run(summary);
+
+  // Back to image coordinates (continuous, pixel centres at +0.5 as in core/camera.h).
+  for (glm::dvec2& j : p.joints_px) {
+    j = glm::dvec2(box.x0, box.y0) + (j - glm::dvec2(pad, pad)) / k;
+  }
+  p.height_px = box_h;
+  return p;
+}
+
+}  // namespace silmocap

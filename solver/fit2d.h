@@ -2,6 +2,10 @@
 // binary silhouette.
 #pragma once
 
+#include <array>
+
+#include <glm/vec2.hpp>
+
 #include "core/body_model.h"
 #include "core/image.h"
 #include "core/pose2d.h"
@@ -29,12 +33,50 @@ struct Fit2dOptions {
   // Model assumption for the torso's cross-section (see BodyDimensions::torso_depth_ratio), used
   // to turn the measured torso width ratio into shoulder/hip spacing.
   double torso_depth_ratio = 0.5;
+  // Implementation choice, not the paper: count pixels on bit-packed masks, redrawing only the
+  // moving part's rows (true), or redraw the whole model into an 8-bit image per hypothesis and
+  // count byte by byte (false, the plain reference). Both give identical results.
+  bool use_bitpacked = true;
+  // Occlusion rule: an arm whose contour curve has fewer scan lines than this is taken to lie in
+  // front of (or behind) the torso: flagged occluded and laid along the torso. >= 1.
+  int min_arm_curve_rows = 9;
+  // Occlusion rule: both lower legs are flagged occluded when the legs touch (one run) on more
+  // than this fraction of the lower-leg scan lines. [0, 1].
+  double max_merged_leg_fraction = 0.5;
+  // Beyond the paper: passes of a final coordinate search on S over the limb and head angles
+  // (each angle tried at +-step, halving the step 4 times from refine_step_deg). 0 = the paper's
+  // pipeline only. >= 0.
+  int refine_passes = 1;
+  double refine_step_deg = 8.0;
   Status Validate() const;
+};
+
+// A summary of one fit (for benchmarks, tests and diagnostics).
+struct Fit2dSummary {
+  int evaluations = 0;     // hypotheses scored
+  bool legs_crossed = false;  // Algorithm 5's verdict (lower-leg angles swapped)
+  double score_before_refine = 0.0;
 };
 
 // Fits the model to `mask` (0 = background, non-zero = performer; image size). The result is in
 // image coordinates, image-sided (see core/pose2d.h). Errors: an empty mask (kFailedPrecondition:
 // "no performer"), invalid options.
 StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options);
+// As above, also filling `summary` (may be null).
+StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
+                           Fit2dSummary* summary);
+
+// Draws the rectangles of the 2D model for `pose` (image coordinates) into `canvas` (value 255),
+// with Table 1 diameters at the scale pose.height_px / model height (Sec. 3.3). For tests,
+// benchmarks and overlays. Segments with a zero foreshortening ratio draw nothing.
+// The fit's 2D kinematics: joints from the pelvis, the per-segment image angles and
+// foreshortening ratios, at scale height_px / model height (Table 1 body). Shoulders sit at the
+// neck and hips at the pelvis, offset across the torso axis by the Table 1 offsets times the
+// torso's horizontal foreshortening |cos yaw| (from torso_width_ratio, see Fit2dOptions).
+// Fills joints_px, segments, torso_width_ratio and height_px; score stays 0.
+Pose2d ComposePose2d(glm::dvec2 pelvis_px, double height_px,
+                     const std::array<SegmentEstimate, kNumSegments>& segments,
+                     double torso_width_ratio, double torso_depth_ratio);
+void DrawPose2dModel(const Pose2d& pose, double torso_depth_ratio, ImageGray8* canvas);
 
 }  // namespace silmocap
