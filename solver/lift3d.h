@@ -3,6 +3,9 @@
 #pragma once
 
 #include <array>
+#include <string_view>
+
+#include <glm/vec3.hpp>
 
 #include "core/body_model.h"
 #include "core/frame_records.h"
@@ -14,9 +17,12 @@
 namespace silmocap {
 
 enum class ScaleSource {
-  kObservedHeight,  // s = Pose2d::height_px / model height (the paper, Sec. 3.4.1)
+  kObservedHeight,  // s = Pose2d::height_px / model height (the paper, Sec. 3.4.1); falls back to
+                    // kTaylorMinimum when height_px is not known (< 0, e.g. a Taylor user's clicks)
   kTaylorMinimum,   // Taylor's bound: the smallest s for which every segment's dZ is real
 };
+std::string_view ScaleSourceName(ScaleSource s);  // "observed_height" | "taylor_minimum"
+StatusOr<ScaleSource> ParseScaleSource(std::string_view name);
 
 struct Lift3dOptions {
   // The model the solver assumes (Table 1 by default; height in metres).
@@ -32,7 +38,30 @@ struct Lift3dResult {
   double scale = 0.0;                              // s (pixels per metre)
   // Segments whose projected length exceeded the model length (noise): dZ clamped to 0.
   std::array<bool, kNumSegments> clamped{};
+  int num_clamped = 0;
 };
+
+// Relabels an image-sided Pose2d (core/pose2d.h: "left" = on the image's left) into the
+// performer's own sides (Sec. 3.4: "from the orientation, we also determine the left leg (arm)
+// and the right leg (arm)"). Facing the camera (forward-left/-right) the performer's left limbs
+// are on the image's right, so the sides swap; seen from behind (backward-*) they do not. The two
+// profile classes span both cases; there the torso yaw decides: |yaw| < 90 (front turned toward
+// the camera) swaps, |yaw| >= 90 does not. A performer-sided pose (image_sided = false) is
+// returned unchanged. Joints, segment estimates and the side flag are all relabelled.
+Pose2d ToPerformerSided(const Pose2d& pose2d, BodyOrientation orientation, double yaw_deg);
+
+// Torso yaw (deg, (-180, 180]) inside the orientation class, from the torso's horizontal
+// foreshortening (Sec. 3.4). With `pose2d.torso_width_ratio` r >= 0, the elliptic-torso model
+// width(yaw)^2 = W^2 cos^2(yaw) + D^2 sin^2(yaw), k = D / W = body.torso_depth_ratio, gives
+// cos^2(yaw) = (r^2 - k^2) / (1 - k^2) (clamped to [0, 1]). With r < 0 (not measured) the
+// shoulder and hip spacing on the image is compared with 2 * offset * s. Of the candidate yaws
+// the one inside the class's range (core/orientation.h) nearest its centre is taken; if none is
+// inside, the class range clamps the nearest candidate (the user's class is trusted).
+// `torso_dir` is the torso's unit direction (pelvis -> neck, camera frame) and `scale` is s in
+// pixels per metre. For an image-sided pose the spacing is compared by length only; for a
+// performer-sided one the sign of left - right also counts, which settles the profile classes.
+double EstimateTorsoYaw(const Pose2d& pose2d, BodyOrientation orientation,
+                        const glm::dvec3& torso_dir, const BodyDimensions& body, double scale);
 
 // `inputs` are the user inputs in effect at this frame (orientation, directions, and joint
 // overrides, which replace the corresponding 2D joints before lifting).
