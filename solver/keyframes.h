@@ -21,6 +21,22 @@ struct KeyframeOptions {
   Status Validate() const;
 };
 
+// What key-frame selection needs to know about one frame of the 2D pass.
+struct KeyframeCandidate {
+  bool usable = true;      // false for a "no_performer" frame: never a key frame
+  int occluded_count = 0;  // segments the 2D fit marked occluded
+  double score = 0.0;      // fit similarity S (Eq. 3), higher is better
+};
+
+// Key frames (indices into `frames`, sorted, unique, usable only).
+//   kEvery: 0, k, 2k, ... and the last frame; an unusable candidate is replaced by the nearest
+//           usable frame within k/2 of it (earlier first on ties), else dropped.
+//   kList:  the listed indices that exist and are usable (others are dropped).
+//   kAuto:  per window [iW, (i+1)W) the usable frame with the fewest occluded segments, ties by
+//           the best score, then the earliest.
+std::vector<int> SelectKeyframeIndices(const std::vector<KeyframeCandidate>& frames,
+                                       const KeyframeOptions& options);
+
 // Parses the CLI/config form: "every:K", "list:0,5,9" or "auto" / "auto:W".
 StatusOr<KeyframeOptions> ParseKeyframeSpec(const std::string& spec);
 std::string KeyframeSpecString(const KeyframeOptions& options);
