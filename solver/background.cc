@@ -3,25 +3,28 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <utility>
-#include <vector>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/background_segm.hpp>
+#include <utility>
+#include <vector>
 
 #include "solver/frame_source.h"
 
 namespace silmocap {
 namespace {
 
-// The largest RGB colour distance is sqrt(3) * 255 = 441.7; thresholds are accepted up to 442.
+// The largest RGB colour distance is sqrt(3) * 255 = 441.7; thresholds are
+// accepted up to 442.
 constexpr double kMaxColourDistance = 442.0;
 constexpr int kMaxWarmupFrames = 1000;
 
 // A read-only OpenCV header over an ImageRgb8 (no copy).
 cv::Mat WrapRgb(const ImageRgb8& image) {
-  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<uint8_t*>(image.pixels.data()));
+  return cv::Mat(image.height,
+                 image.width,
+                 CV_8UC3,
+                 const_cast<uint8_t*>(image.pixels.data()));
 }
 
 ImageRgb8 ToImageRgb8(const cv::Mat& rgb) {
@@ -30,9 +33,10 @@ ImageRgb8 ToImageRgb8(const cv::Mat& rgb) {
   return out;
 }
 
-// mask = 255 where the Euclidean RGB distance between `a` and `b` (8UC3) exceeds `threshold`.
-// Vectorised OpenCV passes rather than a per-pixel loop: this runs three times per frame
-// (issue 5's >= 50 frames/s pipeline floor). `scratch` buffers are reused across frames.
+// mask = 255 where the Euclidean RGB distance between `a` and `b` (8UC3)
+// exceeds `threshold`. Vectorised OpenCV passes rather than a per-pixel loop:
+// this runs three times per frame (issue 5's >= 50 frames/s pipeline floor).
+// `scratch` buffers are reused across frames.
 struct DistanceScratch {
   cv::Mat diff8, diff32, dist2;
 };
@@ -48,15 +52,17 @@ void ColourDistanceMask(const cv::Mat& a,
   cv::compare(scratch->dist2, threshold * threshold, *mask, cv::CMP_GT);
 }
 
-// Clears foreground pixels that look like a cast shadow on the background: darker by a bounded
-// factor with (nearly) the same chromaticity. The paper (Sec. 3.2) only notes that dark shadows
-// hurt; this test is our addition, behind BackgroundOptions::suppress_shadows. A plain loop is
-// fine here: it touches only foreground pixels and is optional.
+// Clears foreground pixels that look like a cast shadow on the background:
+// darker by a bounded factor with (nearly) the same chromaticity. The paper
+// (Sec. 3.2) only notes that dark shadows hurt; this test is our addition,
+// behind BackgroundOptions::suppress_shadows. A plain loop is fine here: it
+// touches only foreground pixels and is optional.
 void SuppressShadows(const cv::Mat& frame,
                      const cv::Mat& background,
                      const BackgroundOptions& o,
                      cv::Mat* mask) {
-  // Below this sum of RGB the chromaticity of the background is too noisy to compare.
+  // Below this sum of RGB the chromaticity of the background is too noisy to
+  // compare.
   constexpr int kMinBackgroundSum = 30;
   for (int y = 0; y < frame.rows; ++y) {
     const uint8_t* f = frame.ptr<uint8_t>(y);
@@ -68,7 +74,8 @@ void SuppressShadows(const cv::Mat& frame,
       const int bs = b[3 * x] + b[3 * x + 1] + b[3 * x + 2];
       if (bs < kMinBackgroundSum || fs == 0) continue;
       const double ratio = static_cast<double>(fs) / bs;
-      if (ratio < o.shadow_min_brightness || ratio > o.shadow_max_brightness) continue;
+      if (ratio < o.shadow_min_brightness || ratio > o.shadow_max_brightness)
+        continue;
       double chroma = 0.0;
       for (int c = 0; c < 3; ++c) {
         chroma = std::max(chroma,
@@ -80,37 +87,47 @@ void SuppressShadows(const cv::Mat& frame,
   }
 }
 
-Status CheckFrame(const ImageRgb8& frame, int width, int height, const char* what) {
-  if (frame.empty() || frame.pixels.size() != static_cast<size_t>(frame.width) * frame.height * 3) {
-    return InvalidArgument("background {}: frame is empty or its pixel buffer has the wrong size",
-                           what);
+Status CheckFrame(const ImageRgb8& frame,
+                  int width,
+                  int height,
+                  const char* what) {
+  if (frame.empty() || frame.pixels.size() != static_cast<size_t>(frame.width) *
+                                                  frame.height * 3) {
+    return InvalidArgument(
+        "background {}: frame is empty or its pixel buffer has the wrong size",
+        what);
   }
   if (width > 0 && (frame.width != width || frame.height != height)) {
-    return InvalidArgument("background {}: frame size {}x{} differs from the warm-up's {}x{}",
-                           what,
-                           frame.width,
-                           frame.height,
-                           width,
-                           height);
+    return InvalidArgument(
+        "background {}: frame size {}x{} differs from the warm-up's {}x{}",
+        what,
+        frame.width,
+        frame.height,
+        width,
+        height);
   }
   return Status::Ok();
 }
 
-// Collins et al. (VSAM) style estimator and the temporal median (Sec. 3.2). They differ only in
-// the initial background; both then adapt B <- (1 - alpha) B + alpha I where three-frame
-// differencing sees no motion and the frame is not foreground.
+// Collins et al. (VSAM) style estimator and the temporal median (Sec. 3.2).
+// They differ only in the initial background; both then adapt B <- (1 - alpha)
+// B + alpha I where three-frame differencing sees no motion and the frame is
+// not foreground.
 class AdaptiveModel final : public BackgroundModel {
  public:
-  explicit AdaptiveModel(const BackgroundOptions& options) : options_(options) {}
+  explicit AdaptiveModel(const BackgroundOptions& options)
+      : options_(options) {}
 
   Status Learn(const ImageRgb8& frame) override {
     if (initialized_) {
-      return FailedPrecondition("background: Learn called after the first Apply");
+      return FailedPrecondition(
+          "background: Learn called after the first Apply");
     }
     SILMOCAP_RETURN_IF_ERROR(CheckFrame(frame, width_, height_, "warm-up"));
     if (static_cast<int>(warmup_.size()) >= options_.warmup_frames) {
-      return FailedPrecondition("background: more than background.warmup_frames = {} warm-up frames",
-                                options_.warmup_frames);
+      return FailedPrecondition(
+          "background: more than background.warmup_frames = {} warm-up frames",
+          options_.warmup_frames);
     }
     width_ = frame.width;
     height_ = frame.height;
@@ -118,9 +135,11 @@ class AdaptiveModel final : public BackgroundModel {
     return Status::Ok();
   }
 
-  StatusOr<ImageGray8> Apply(const ImageRgb8& frame, double threshold) override {
+  StatusOr<ImageGray8> Apply(const ImageRgb8& frame,
+                             double threshold) override {
     if (!initialized_ && warmup_.empty()) {
-      return FailedPrecondition("background: Apply before any warm-up frame was learned");
+      return FailedPrecondition(
+          "background: Apply before any warm-up frame was learned");
     }
     SILMOCAP_RETURN_IF_ERROR(CheckFrame(frame, width_, height_, "frame"));
     if (!(threshold >= 0.0 && threshold <= kMaxColourDistance)) {
@@ -133,34 +152,41 @@ class AdaptiveModel final : public BackgroundModel {
       if (!initialized_) {
         background8_ = InitialBackground();
         background8_.convertTo(background32_, CV_32FC3);
-        // The warm-up frames are no longer needed: memory stays O(one frame) from here on.
+        // The warm-up frames are no longer needed: memory stays O(one frame)
+        // from here on.
         warmup_.clear();
         warmup_.shrink_to_fit();
         initialized_ = true;
       }
       const cv::Mat image = WrapRgb(frame);
       cv::Mat foreground(height_, width_, CV_8UC1, out.pixels.data());
-      ColourDistanceMask(image, background8_, threshold, &scratch_, &foreground);
+      ColourDistanceMask(
+          image, background8_, threshold, &scratch_, &foreground);
       if (options_.suppress_shadows) {
         SuppressShadows(image, background8_, options_, &foreground);
       }
-      // Collins' three-frame differencing: a pixel moves when it differs from both of the two
-      // previous frames. Until two previous frames exist nothing is known, so nothing adapts.
+      // Collins' three-frame differencing: a pixel moves when it differs from
+      // both of the two previous frames. Until two previous frames exist
+      // nothing is known, so nothing adapts.
       if (previous_count_ >= 2) {
-        ColourDistanceMask(image, previous1_, options_.motion_threshold, &scratch_, &moving_);
-        ColourDistanceMask(image, previous2_, options_.motion_threshold, &scratch_, &moving2_);
+        ColourDistanceMask(
+            image, previous1_, options_.motion_threshold, &scratch_, &moving_);
+        ColourDistanceMask(
+            image, previous2_, options_.motion_threshold, &scratch_, &moving2_);
         cv::bitwise_and(moving_, moving2_, moving_);
         if (options_.update_guard_px > 0) {
           const int size = 2 * options_.update_guard_px + 1;
-          cv::dilate(foreground,
-                     guard_,
-                     cv::getStructuringElement(cv::MORPH_RECT, cv::Size(size, size)));
+          cv::dilate(
+              foreground,
+              guard_,
+              cv::getStructuringElement(cv::MORPH_RECT, cv::Size(size, size)));
           cv::bitwise_or(moving_, guard_, moving_);
         } else {
           cv::bitwise_or(moving_, foreground, moving_);
         }
         cv::bitwise_not(moving_, update_);
-        cv::accumulateWeighted(image, background32_, options_.adaptation_rate, update_);
+        cv::accumulateWeighted(
+            image, background32_, options_.adaptation_rate, update_);
         background32_.convertTo(background8_, CV_8UC3);
       }
       std::swap(previous1_, previous2_);
@@ -179,23 +205,28 @@ class AdaptiveModel final : public BackgroundModel {
   }
 
  private:
-  // Per-pixel, per-channel median over the warm-up frames in which the pixel is static
-  // (Collins), or over all warm-up frames (median). A walking performer covers different pixels
-  // in different frames, so a pixel covered in some frames still gets the background from the
-  // frames where it is uncovered; a pixel never static falls back to the median of all frames.
+  // Per-pixel, per-channel median over the warm-up frames in which the pixel is
+  // static (Collins), or over all warm-up frames (median). A walking performer
+  // covers different pixels in different frames, so a pixel covered in some
+  // frames still gets the background from the frames where it is uncovered; a
+  // pixel never static falls back to the median of all frames.
   cv::Mat InitialBackground() const {
     const int n = static_cast<int>(warmup_.size());
     std::vector<cv::Mat> is_static(n);
     if (options_.method == BackgroundMethod::kCollins && n >= 2) {
-      // Interpretation: Collins et al. mark motion with three-frame differencing (a pixel of
-      // frame t moves when it differs from both t-1 and t-2). For choosing background samples
-      // we want the opposite, conservative test: a pixel of frame t is static when it differs
-      // from neither neighbour t-1 nor t+1 (the same three frames, centred).
+      // Interpretation: Collins et al. mark motion with three-frame
+      // differencing (a pixel of frame t moves when it differs from both t-1
+      // and t-2). For choosing background samples we want the opposite,
+      // conservative test: a pixel of frame t is static when it differs from
+      // neither neighbour t-1 nor t+1 (the same three frames, centred).
       std::vector<cv::Mat> changed(n - 1);
       DistanceScratch scratch;
       for (int t = 0; t + 1 < n; ++t) {
-        ColourDistanceMask(
-            warmup_[t], warmup_[t + 1], options_.motion_threshold, &scratch, &changed[t]);
+        ColourDistanceMask(warmup_[t],
+                           warmup_[t + 1],
+                           options_.motion_threshold,
+                           &scratch,
+                           &changed[t]);
       }
       for (int t = 0; t < n; ++t) {
         cv::Mat moving = cv::Mat::zeros(height_, width_, CV_8UC1);
@@ -204,35 +235,34 @@ class AdaptiveModel final : public BackgroundModel {
         cv::bitwise_not(moving, is_static[t]);
       }
     } else {
-      for (int t = 0; t < n; ++t) is_static[t] = cv::Mat(height_, width_, CV_8UC1, cv::Scalar(255));
+      for (int t = 0; t < n; ++t)
+        is_static[t] = cv::Mat(height_, width_, CV_8UC1, cv::Scalar(255));
     }
     cv::Mat background(height_, width_, CV_8UC3);
     cv::parallel_for_(cv::Range(0, height_), [&](const cv::Range& rows) {
-      std::vector<uint8_t> values[3];
-      std::vector<uint8_t> all[3];
-      for (int c = 0; c < 3; ++c) {
-        values[c].reserve(n);
-        all[c].reserve(n);
-      }
+      // Per-pixel sample buffers (n <= kMaxWarmupFrames), reused for every
+      // pixel of the rows.
+      std::vector<uint8_t> samples(6 * static_cast<size_t>(n));
       for (int y = rows.start; y < rows.end; ++y) {
         uint8_t* out = background.ptr<uint8_t>(y);
         for (int x = 0; x < width_; ++x) {
-          for (int c = 0; c < 3; ++c) {
-            values[c].clear();
-            all[c].clear();
-          }
+          // Channel c's static samples at [c * n, c * n + count), all samples
+          // at [(3 + c) * n, ...).
+          int count = 0;
           for (int t = 0; t < n; ++t) {
             const uint8_t* p = warmup_[t].ptr<uint8_t>(y) + 3 * x;
             const bool s = is_static[t].ptr<uint8_t>(y)[x] != 0;
             for (int c = 0; c < 3; ++c) {
-              all[c].push_back(p[c]);
-              if (s) values[c].push_back(p[c]);
+              samples[(3 + c) * n + t] = p[c];
+              if (s) samples[c * n + count] = p[c];
             }
+            count += s ? 1 : 0;
           }
           for (int c = 0; c < 3; ++c) {
-            std::vector<uint8_t>& v = values[c].empty() ? all[c] : values[c];
-            auto mid = v.begin() + v.size() / 2;
-            std::nth_element(v.begin(), mid, v.end());
+            uint8_t* begin = samples.data() + (count > 0 ? c : 3 + c) * n;
+            uint8_t* end = begin + (count > 0 ? count : n);
+            uint8_t* mid = begin + (end - begin) / 2;
+            std::nth_element(begin, mid, end);
             out[3 * x + c] = *mid;
           }
         }
@@ -253,7 +283,8 @@ class AdaptiveModel final : public BackgroundModel {
   cv::Mat moving_, moving2_, guard_, update_;
 };
 
-// OpenCV's MOG2 / KNN subtractors (shadow detection off), for comparison with the paper's method.
+// OpenCV's MOG2 / KNN subtractors (shadow detection off), for comparison with
+// the paper's method.
 class OpenCvModel final : public BackgroundModel {
  public:
   explicit OpenCvModel(const BackgroundOptions& options) {
@@ -262,7 +293,9 @@ class OpenCvModel final : public BackgroundModel {
           /*history=*/500, options.mog2_var_threshold, /*detectShadows=*/false);
     } else {
       subtractor_ = cv::createBackgroundSubtractorKNN(
-          /*history=*/500, options.knn_dist2_threshold, /*detectShadows=*/false);
+          /*history=*/500,
+          options.knn_dist2_threshold,
+          /*detectShadows=*/false);
     }
   }
 
@@ -279,9 +312,11 @@ class OpenCvModel final : public BackgroundModel {
     return Status::Ok();
   }
 
-  StatusOr<ImageGray8> Apply(const ImageRgb8& frame, double /*threshold*/) override {
+  StatusOr<ImageGray8> Apply(const ImageRgb8& frame,
+                             double /*threshold*/) override {
     if (!learned_) {
-      return FailedPrecondition("background: Apply before any warm-up frame was learned");
+      return FailedPrecondition(
+          "background: Apply before any warm-up frame was learned");
     }
     SILMOCAP_RETURN_IF_ERROR(CheckFrame(frame, width_, height_, "frame"));
     ImageGray8 out(width_, height_);
@@ -333,46 +368,58 @@ StatusOr<BackgroundMethod> ParseBackgroundMethod(std::string_view name) {
                              BackgroundMethod::kKnn}) {
     if (BackgroundMethodName(m) == name) return m;
   }
-  return InvalidArgument("background.method = '{}': must be one of collins, median, mog2, knn",
-                         name);
+  return InvalidArgument(
+      "background.method = '{}': must be one of collins, median, mog2, knn",
+      name);
 }
 
 Status BackgroundOptions::Validate() const {
   if (BackgroundMethodName(method) == "unknown") {
-    return InvalidArgument("background.method = {}: not a known method", static_cast<int>(method));
+    return InvalidArgument("background.method = {}: not a known method",
+                           static_cast<int>(method));
   }
   if (warmup_frames < 3 || warmup_frames > kMaxWarmupFrames) {
-    return InvalidArgument(
-        "background.warmup_frames = {}: must be in [3, {}]", warmup_frames, kMaxWarmupFrames);
+    return InvalidArgument("background.warmup_frames = {}: must be in [3, {}]",
+                           warmup_frames,
+                           kMaxWarmupFrames);
   }
   if (!(adaptation_rate > 0.0 && adaptation_rate <= 1.0)) {
-    return InvalidArgument("background.adaptation_rate = {}: must be in (0, 1]", adaptation_rate);
+    return InvalidArgument("background.adaptation_rate = {}: must be in (0, 1]",
+                           adaptation_rate);
   }
   if (!(motion_threshold >= 0.0 && motion_threshold <= kMaxColourDistance)) {
-    return InvalidArgument("background.motion_threshold = {}: must be in [0, {}]",
-                           motion_threshold,
-                           kMaxColourDistance);
+    return InvalidArgument(
+        "background.motion_threshold = {}: must be in [0, {}]",
+        motion_threshold,
+        kMaxColourDistance);
   }
   if (update_guard_px < 0 || update_guard_px > 100) {
-    return InvalidArgument("background.update_guard_px = {}: must be in [0, 100]",
-                           update_guard_px);
+    return InvalidArgument(
+        "background.update_guard_px = {}: must be in [0, 100]",
+        update_guard_px);
   }
   if (!(shadow_min_brightness > 0.0 && shadow_min_brightness < 1.0)) {
-    return InvalidArgument("background.shadow_min_brightness = {}: must be in (0, 1)",
-                           shadow_min_brightness);
-  }
-  if (!(shadow_max_brightness >= shadow_min_brightness && shadow_max_brightness < 1.0)) {
     return InvalidArgument(
-        "background.shadow_max_brightness = {}: must be in [shadow_min_brightness = {}, 1)",
+        "background.shadow_min_brightness = {}: must be in (0, 1)",
+        shadow_min_brightness);
+  }
+  if (!(shadow_max_brightness >= shadow_min_brightness &&
+        shadow_max_brightness < 1.0)) {
+    return InvalidArgument(
+        "background.shadow_max_brightness = {}: must be in "
+        "[shadow_min_brightness = {}, 1)",
         shadow_max_brightness,
         shadow_min_brightness);
   }
-  if (!(shadow_max_chroma_distance >= 0.0 && shadow_max_chroma_distance <= 1.0)) {
-    return InvalidArgument("background.shadow_max_chroma_distance = {}: must be in [0, 1]",
-                           shadow_max_chroma_distance);
+  if (!(shadow_max_chroma_distance >= 0.0 &&
+        shadow_max_chroma_distance <= 1.0)) {
+    return InvalidArgument(
+        "background.shadow_max_chroma_distance = {}: must be in [0, 1]",
+        shadow_max_chroma_distance);
   }
   if (!(mog2_var_threshold > 0.0 && std::isfinite(mog2_var_threshold))) {
-    return InvalidArgument("background.mog2_var_threshold = {}: must be > 0", mog2_var_threshold);
+    return InvalidArgument("background.mog2_var_threshold = {}: must be > 0",
+                           mog2_var_threshold);
   }
   if (!(knn_dist2_threshold > 0.0 && std::isfinite(knn_dist2_threshold))) {
     return InvalidArgument("background.knn_dist2_threshold = {}: must be > 0",
@@ -384,7 +431,8 @@ Status BackgroundOptions::Validate() const {
 StatusOr<std::unique_ptr<BackgroundModel>> BackgroundModel::Create(
     const BackgroundOptions& options) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
-  if (options.method == BackgroundMethod::kCollins || options.method == BackgroundMethod::kMedian) {
+  if (options.method == BackgroundMethod::kCollins ||
+      options.method == BackgroundMethod::kMedian) {
     return std::unique_ptr<BackgroundModel>(new AdaptiveModel(options));
   }
   try {
@@ -396,9 +444,12 @@ StatusOr<std::unique_ptr<BackgroundModel>> BackgroundModel::Create(
   }
 }
 
-StatusOr<int> LearnBackground(FrameSource& source, int warmup_frames, BackgroundModel* model) {
+StatusOr<int> LearnBackground(FrameSource& source,
+                              int warmup_frames,
+                              BackgroundModel* model) {
   if (warmup_frames < 1) {
-    return InvalidArgument("background.warmup_frames = {}: must be >= 1", warmup_frames);
+    return InvalidArgument("background.warmup_frames = {}: must be >= 1",
+                           warmup_frames);
   }
   if (source.position() != 0) SILMOCAP_RETURN_IF_ERROR(source.Rewind());
   ImageRgb8 frame;
@@ -406,12 +457,13 @@ StatusOr<int> LearnBackground(FrameSource& source, int warmup_frames, Background
   while (learned < warmup_frames) {
     SILMOCAP_ASSIGN_OR_RETURN(bool more, source.Next(&frame));
     if (!more) break;
-    SILMOCAP_RETURN_IF_ERROR(
-        model->Learn(frame).WithContext(fmt::format("{}, frame {}", source.description(), learned)));
+    SILMOCAP_RETURN_IF_ERROR(model->Learn(frame).WithContext(
+        fmt::format("{}, frame {}", source.description(), learned)));
     ++learned;
   }
   if (learned == 0) {
-    return FailedPrecondition("{}: no frames to learn the background from", source.description());
+    return FailedPrecondition("{}: no frames to learn the background from",
+                              source.description());
   }
   SILMOCAP_RETURN_IF_ERROR(source.Rewind());
   return learned;

@@ -1,5 +1,5 @@
-// Background estimation (Sec. 3.2): the paper's Collins et al. (VSAM) style estimator, a temporal
-// median, and OpenCV's MOG2 and KNN for comparison.
+// Background estimation (Sec. 3.2): the paper's Collins et al. (VSAM) style
+// estimator, a temporal median, and OpenCV's MOG2 and KNN for comparison.
 #pragma once
 
 #include <memory>
@@ -14,57 +14,71 @@ namespace silmocap {
 class FrameSource;
 
 enum class BackgroundMethod { kCollins, kMedian, kMog2, kKnn };
-std::string_view BackgroundMethodName(BackgroundMethod m);  // "collins" | "median" | "mog2" | "knn"
-// Parses one of the names above; an unknown name is an InvalidArgument naming it.
+std::string_view BackgroundMethodName(
+    BackgroundMethod m);  // "collins" | "median" | "mog2" | "knn"
+// Parses one of the names above; an unknown name is an InvalidArgument naming
+// it.
 StatusOr<BackgroundMethod> ParseBackgroundMethod(std::string_view name);
 
 struct BackgroundOptions {
   BackgroundMethod method = BackgroundMethod::kCollins;
-  // Frames read before the first silhouette to build the initial background (>= 3; at most
-  // 1000, since the warm-up frames are held in memory).
+  // Frames read before the first silhouette to build the initial background (>=
+  // 3; at most 1000, since the warm-up frames are held in memory).
   int warmup_frames = 30;
-  // Collins/median: adaptation rate alpha in (0, 1] for pixels where no motion is seen.
+  // Collins/median: adaptation rate alpha in (0, 1] for pixels where no motion
+  // is seen.
   double adaptation_rate = 0.05;
-  // Collins/median: three-frame differencing threshold (colour distance, 0..442).
+  // Collins/median: three-frame differencing threshold (colour distance,
+  // 0..442).
   double motion_threshold = 15.0;
-  // Collins/median: a foreground pixel (|frame - background| > threshold) is also excluded from
-  // the adaptation within this many pixels (>= 0), so that the performer's blurred or noisy rim
-  // does not leak into the background.
+  // Collins/median: a foreground pixel (|frame - background| > threshold) is
+  // also excluded from the adaptation within this many pixels (>= 0), so that
+  // the performer's blurred or noisy rim does not leak into the background.
   int update_guard_px = 2;
-  // Collins/median: a foreground pixel that is darker than the background by a factor in
-  // [shadow_min_brightness, shadow_max_brightness] (0 < min <= max < 1) and whose chromaticity
-  // (r, g, b) / (r + g + b) differs by at most shadow_max_chroma_distance (0..1) is a cast
-  // shadow, not foreground. The paper (Sec. 3.2) notes that dark shadows hurt its method.
+  // Collins/median: a foreground pixel that is darker than the background by a
+  // factor in [shadow_min_brightness, shadow_max_brightness] (0 < min <= max <
+  // 1) and whose chromaticity (r, g, b) / (r + g + b) differs by at most
+  // shadow_max_chroma_distance (0..1) is a cast shadow, not foreground. The
+  // paper (Sec. 3.2) notes that dark shadows hurt its method.
   bool suppress_shadows = false;
   double shadow_min_brightness = 0.35;
   double shadow_max_brightness = 0.92;
   double shadow_max_chroma_distance = 0.04;
-  // MOG2: squared Mahalanobis distance threshold (> 0; OpenCV's default 16). Shadows off.
+  // MOG2: squared Mahalanobis distance threshold (> 0; OpenCV's default 16).
+  // Shadows off.
   double mog2_var_threshold = 16.0;
   // KNN: squared distance threshold (> 0; OpenCV's default 400). Shadows off.
   double knn_dist2_threshold = 400.0;
-  // Validates every field; messages read "background.<field> = <value>: <constraint>".
+  // Validates every field; messages read "background.<field> = <value>:
+  // <constraint>".
   Status Validate() const;
 };
 
 class BackgroundModel {
  public:
   virtual ~BackgroundModel() = default;
-  static StatusOr<std::unique_ptr<BackgroundModel>> Create(const BackgroundOptions& options);
-  // Feeds a warm-up frame (before any Apply). All frames must have the same size. At most
-  // `warmup_frames` are used by Collins/median; more are an error.
+  static StatusOr<std::unique_ptr<BackgroundModel>> Create(
+      const BackgroundOptions& options);
+  // Feeds a warm-up frame (before any Apply). All frames must have the same
+  // size. At most `warmup_frames` are used by Collins/median; more are an
+  // error.
   virtual Status Learn(const ImageRgb8& frame) = 0;
-  // Foreground mask (0/255) for `frame` and model update. For Collins/median the mask is
-  // |frame - background| > threshold (colour distance, 0..442); MOG2/KNN use their own test and
-  // ignore `threshold`. Errors: no warm-up frame learned, a frame of another size.
-  virtual StatusOr<ImageGray8> Apply(const ImageRgb8& frame, double threshold) = 0;
+  // Foreground mask (0/255) for `frame` and model update. For Collins/median
+  // the mask is |frame - background| > threshold (colour distance, 0..442);
+  // MOG2/KNN use their own test and ignore `threshold`. Errors: no warm-up
+  // frame learned, a frame of another size.
+  virtual StatusOr<ImageGray8> Apply(const ImageRgb8& frame,
+                                     double threshold) = 0;
   // The current background estimate (RGB); empty before the first Learn.
   virtual ImageRgb8 Background() const = 0;
 };
 
-// Reads the first `warmup_frames` frames of `source` (fewer if it is shorter) into
-// `model->Learn`, then rewinds `source`, so that streaming memory stays O(warm-up). Returns the
-// number of frames learned; a source without frames is an error.
-StatusOr<int> LearnBackground(FrameSource& source, int warmup_frames, BackgroundModel* model);
+// Reads the first `warmup_frames` frames of `source` (fewer if it is shorter)
+// into `model->Learn`, then rewinds `source`, so that streaming memory stays
+// O(warm-up). Returns the number of frames learned; a source without frames is
+// an error.
+StatusOr<int> LearnBackground(FrameSource& source,
+                              int warmup_frames,
+                              BackgroundModel* model);
 
 }  // namespace silmocap

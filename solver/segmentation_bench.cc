@@ -1,2 +1,123 @@
-// placeholder: filled by its owner
+// Background + silhouette per frame (issue 5, part 4): BackgroundModel::Apply
+// followed by SilhouetteExtractor::Extract on a synthetic sequence (textured
+// background, a moving rectangle, sensor noise). The full pipeline floor is >=
+// 50 frames/s at 640x480 on both cores, so this stage should take well under 10
+// ms per frame.
 #include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "solver/background.h"
+#include "solver/segmentation_testing.h"
+#include "solver/silhouette.h"
+
+namespace silmocap {
+namespace {
+
+constexpr int kSequenceFrames = 64;
+
+std::vector<ImageRgb8> MakeSequence(int width, int height) {
+  const ImageRgb8 background =
+      testing::MakeTexturedBackground(width, height, 11);
+  std::vector<ImageRgb8> frames;
+  frames.reserve(kSequenceFrames);
+  const int box_w = width / 8, box_h = height / 2;
+  for (int t = 0; t < kSequenceFrames; ++t) {
+    // Walks right and back (a ping-pong), so the sequence can loop without a
+    // jump.
+    const int phase = t < kSequenceFrames / 2 ? t : kSequenceFrames - 1 - t;
+    const int x = width / 16 +
+                  phase * (width - box_w - width / 8) / (kSequenceFrames / 2);
+    frames.push_back(
+        testing::ComposeFrame(background,
+                              BoundingBox{x, height / 4, box_w, box_h},
+                              testing::RectanglePaint{},
+                              3,
+                              t));
+  }
+  return frames;
+}
+
+void RunBackgroundSilhouette(benchmark::State& state, BackgroundMethod method) {
+  const int width = static_cast<int>(state.range(0));
+  const int height = static_cast<int>(state.range(1));
+  const std::vector<ImageRgb8> frames = MakeSequence(width, height);
+  BackgroundOptions background_options;
+  background_options.method = method;
+  auto model = BackgroundModel::Create(background_options);
+  if (!model.ok()) {
+    state.SkipWithError(model.status().message().c_str());
+    return;
+  }
+  for (int t = 0; t < background_options.warmup_frames; ++t) {
+    if (!(*model)->Learn(frames[t % frames.size()]).ok()) {
+      state.SkipWithError("Learn failed");
+      return;
+    }
+  }
+  SilhouetteOptions silhouette_options;
+  SilhouetteExtractor extractor(silhouette_options);
+  // The first Apply builds the initial background from the warm-up (a one-off
+  // per video); it is not part of the per-frame cost.
+  if (!(*model)->Apply(frames[0], silhouette_options.threshold).ok()) {
+    state.SkipWithError("first Apply failed");
+    return;
+  }
+  size_t t = 1;
+  int found = 0;
+  for (auto _ : state) {
+    auto mask = (*model)->Apply(frames[t++ % frames.size()],
+                                silhouette_options.threshold);
+    if (!mask.ok()) {
+      state.SkipWithError(mask.status().message().c_str());
+      return;
+    }
+    auto silhouette = extractor.Extract(*mask);
+    benchmark::DoNotOptimize(silhouette);
+    if (silhouette.ok() && silhouette->performer_found) ++found;
+  }
+  state.SetItemsProcessed(state.iterations());
+  // seconds / (iterations / 1000) = milliseconds per frame (real time, see
+  // UseRealTime()).
+  state.counters["ms_per_frame"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * 1e-3,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["found_fraction"] =
+      state.iterations() > 0 ? static_cast<double>(found) / state.iterations()
+                             : 0.0;
+}
+
+// The paper's method (Collins et al. style background, Sec. 3.2), the default.
+void BM_BackgroundSilhouette(benchmark::State& state) {
+  RunBackgroundSilhouette(state, BackgroundMethod::kCollins);
+}
+BENCHMARK(BM_BackgroundSilhouette)
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The alternatives, for comparison.
+void BM_BackgroundSilhouetteMedian(benchmark::State& state) {
+  RunBackgroundSilhouette(state, BackgroundMethod::kMedian);
+}
+BENCHMARK(BM_BackgroundSilhouetteMedian)
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+void BM_BackgroundSilhouetteMog2(benchmark::State& state) {
+  RunBackgroundSilhouette(state, BackgroundMethod::kMog2);
+}
+BENCHMARK(BM_BackgroundSilhouetteMog2)
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+void BM_BackgroundSilhouetteKnn(benchmark::State& state) {
+  RunBackgroundSilhouette(state, BackgroundMethod::kKnn);
+}
+BENCHMARK(BM_BackgroundSilhouetteKnn)
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace silmocap
