@@ -7,3 +7,4 @@ silmocap_add_library(silmocap_eval
   PRIVATE_DEPS Eigen3::Eigen
 )
 silmocap_add_test(silmocap_eval_test SRCS ${EVAL_TESTS} DEPS silmocap_eval)
+silmocap_add_benchmark(silmocap_eval_bench SRCS metrics_bench.cc DEPS silmocap_eval)

@@ -126,7 +126,9 @@ FrameSamples MeasureFrame(const FrameTruth& t,
       mpjae_sum += fs.mpjae_deg[i];
       ++mpjae_n;
     }
-    // Camera z points toward the camera, so the nearer end has the larger z.
+    // Camera z points toward the camera, so the nearer end has the larger z. An estimate with
+    // no depth at all (dz = 0, an unforeshortened lift) claims the proximal end: it is wrong
+    // whenever the truth's distal end is nearer, which is the honest count for "no answer".
     if (t.segments[i].foreshortening < options.foreshortening_threshold) {
       const NearerEnd est_near = est_3d.z > 0.0 ? NearerEnd::kDistal : NearerEnd::kProximal;
       fs.depth_counted[i] = true;
