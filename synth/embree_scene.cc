@@ -53,8 +53,8 @@ std::array<CylinderShape, kNumSegments> BodyCylinders(const SkeletonPose& pose,
     glm::dvec3 u = ref - glm::dot(ref, c.axis) * c.axis;
     if (glm::length(u) < 1e-9) u = glm::dvec3(c.axis.y, -c.axis.x, 0.0);  // degenerate input
     c.u_axis = glm::normalize(u);
-    // v = cross(left, torso_dir): for the torso this points out of the performer's back (forward
-    // = cross(torso_left, up) in synth/camera_rig.h), the depth axis of the brief.
+    // v = cross(left, torso_dir): for the torso the front-back (depth) axis, pointing forward
+    // like forward = cross(torso_left, up) in synth/camera_rig.h.
     c.v_axis = glm::normalize(glm::cross(c.u_axis, c.axis));
     c.u_radius_m = r;
     c.v_radius_m = s == Segment::kTorso ? r * body.torso_depth_ratio : r;

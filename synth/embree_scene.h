@@ -39,8 +39,9 @@ struct CylinderShape {
 // The 10 cylinders of `pose` (any frame; joints by ForwardKinematics with `body`), indexed by
 // Segment. Each runs from ProximalJoint to DistalJoint. Limbs and head are round with diameter
 // body.diameter(s). The torso's u axis is torso_left (made perpendicular to the torso direction)
-// with semi-axis width / 2; its v axis is cross(torso_left, torso_dir) (the performer's back, so
-// u, v, axis are right-handed) with semi-axis torso_depth_ratio * width / 2.
+// with semi-axis width / 2; its v axis is cross(torso_left, torso_dir) (the performer's front, matching
+// forward = cross(torso_left, up) of synth/camera_rig.h) with semi-axis torso_depth_ratio * width
+// / 2.
 std::array<CylinderShape, kNumSegments> BodyCylinders(const SkeletonPose& pose,
                                                       const BodyDimensions& body);
 

@@ -111,8 +111,9 @@ StatusOr<std::unique_ptr<FrameRenderer>> FrameRenderer::Create(const CameraRig& 
   impl->background = std::move(background);
   impl->options = options;
   SILMOCAP_ASSIGN_OR_RETURN(impl->scene, EmbreeScene::Create());
-  impl->arena = std::make_unique<tbb::task_arena>(
-      options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  // The default arena uses all cores (threads = 0).
+  impl->arena = options.threads > 0 ? std::make_unique<tbb::task_arena>(options.threads)
+                                    : std::make_unique<tbb::task_arena>();
   return std::unique_ptr<FrameRenderer>(new FrameRenderer(std::move(impl)));
 }
 

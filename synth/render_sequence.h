@@ -44,8 +44,20 @@ struct RenderSummary {
   std::string out_dir;
 };
 
-// frames_done callback for progress display.
+// The body a render uses: Table1Body(body_height_m, torso_depth_ratio), perturbed by
+// PerturbBody(body_perturb, seed) when body_perturb > 0.
+BodyDimensions RenderBody(const RenderOptions& options);
+
+// LoadMotionClip(options.motion) then RenderClip. `progress` (optional) is called after each
+// frame with (frames done, total).
 StatusOr<RenderSummary> RenderSequence(const RenderOptions& options, const std::string& out_dir,
                                        const std::function<void(int done, int total)>& progress = {});
+
+// Renders an already loaded world-frame clip into out_dir (same layout and files as
+// RenderSequence; options.motion is only recorded in sequence.json). The camera is fitted to the
+// whole clip (synth/camera_rig.h); frames are rendered and written one at a time.
+StatusOr<RenderSummary> RenderClip(const MotionClip& clip, const RenderOptions& options,
+                                   const std::string& out_dir,
+                                   const std::function<void(int done, int total)>& progress = {});
 
 }  // namespace silmocap
