@@ -247,6 +247,7 @@ StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d, const EffectiveInputs& inp
   }
   const double s = result.scale;
   result.joints2d = pose.joints_px;
+  result.segments = pose.segments;
 
   SkeletonPose skel;
   const glm::dvec2 pelvis_px = pose.joints_px[Index(Joint::kPelvis)];

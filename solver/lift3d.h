@@ -35,6 +35,7 @@ struct Lift3dResult {
   PoseParams params;                               // camera frame; pelvis at depth 0
   std::array<glm::dvec3, kNumJoints> joints3d{};  // forward kinematics of params
   std::array<glm::dvec2, kNumJoints> joints2d{};  // performer-sided image joints used
+  std::array<SegmentEstimate, kNumSegments> segments{};  // performer-sided 2D estimates
   double scale = 0.0;                              // s (pixels per metre)
   // Segments whose projected length exceeded the model length (noise): dZ clamped to 0.
   std::array<bool, kNumSegments> clamped{};

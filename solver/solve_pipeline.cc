@@ -1,1 +1,254 @@
-// placeholder: filled by its owner
+#include "solver/solve_pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "core/bvh_writer.h"
+#include "core/image_io.h"
+#include "solver/interpolation.h"
+#include "solver/overlay.h"
+
+namespace silmocap {
+namespace {
+
+// Feeds the background model its warm-up prefix (Sec. 3.2: the background is built from frames
+// before the first silhouette), then rewinds so that every frame is solved.
+Status WarmUp(FrameSource& source, BackgroundModel& model, int warmup_frames) {
+  ImageRgb8 frame;
+  int read = 0;
+  for (; read < warmup_frames; ++read) {
+    SILMOCAP_ASSIGN_OR_RETURN(const bool more, source.Next(&frame));
+    if (!more) break;
+    SILMOCAP_RETURN_IF_ERROR(model.Learn(frame));
+  }
+  if (read == 0) return FailedPrecondition("{}: no frames", source.description());
+  return source.Rewind();
+}
+
+struct Silhouetter {
+  std::unique_ptr<BackgroundModel> model;
+  std::unique_ptr<SilhouetteExtractor> extractor;
+};
+
+StatusOr<Silhouetter> StartSilhouettes(FrameSource& source, const SolverOptions& options) {
+  Silhouetter s;
+  SILMOCAP_ASSIGN_OR_RETURN(s.model, BackgroundModel::Create(options.background));
+  SILMOCAP_RETURN_IF_ERROR(WarmUp(source, *s.model, options.background.warmup_frames));
+  s.extractor = std::make_unique<SilhouetteExtractor>(options.silhouette);
+  return s;
+}
+
+// Index of the last key <= i (or -1) and the first key >= i (or -1).
+void Bracket(const std::vector<int>& keys, int i, int* before, int* after) {
+  auto it = std::lower_bound(keys.begin(), keys.end(), i);
+  *after = it == keys.end() ? -1 : *it;
+  if (it != keys.end() && *it == i) {
+    *before = i;
+  } else {
+    *before = it == keys.begin() ? -1 : *(it - 1);
+  }
+}
+
+}  // namespace
+
+Status SolverOptions::Validate() const {
+  SILMOCAP_RETURN_IF_ERROR(background.Validate());
+  SILMOCAP_RETURN_IF_ERROR(silhouette.Validate());
+  SILMOCAP_RETURN_IF_ERROR(fit2d.Validate());
+  SILMOCAP_RETURN_IF_ERROR(lift3d.Validate());
+  SILMOCAP_RETURN_IF_ERROR(keyframes.Validate());
+  return Status::Ok();
+}
+
+StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source, const SolverOptions& options,
+                                               const ProgressCallback& progress,
+                                               const FrameObserver& observer) {
+  SILMOCAP_RETURN_IF_ERROR(options.Validate());
+  SILMOCAP_ASSIGN_OR_RETURN(Silhouetter sil, StartSilhouettes(source, options));
+  std::vector<Frame2d> out;
+  ImageRgb8 frame;
+  const ImageGray8 empty_mask;
+  for (int index = 0;; ++index) {
+    SILMOCAP_ASSIGN_OR_RETURN(const bool more, source.Next(&frame));
+    if (!more) break;
+    const auto start = std::chrono::steady_clock::now();
+    Frame2d result;
+    result.frame = index;
+    SILMOCAP_ASSIGN_OR_RETURN(ImageGray8 foreground,
+                              sil.model->Apply(frame, options.silhouette.threshold));
+    SILMOCAP_ASSIGN_OR_RETURN(SilhouetteResult s, sil.extractor->Extract(foreground));
+    result.box = s.box;
+    result.silhouette_area_px = s.area_px;
+    if (!s.performer_found) {
+      result.status = "no_performer";
+    } else {
+      StatusOr<Pose2d> pose = FitPose2d(s.mask, options.fit2d);
+      if (pose.ok()) {
+        result.pose = *pose;
+      } else if (pose.status().code() == StatusCode::kFailedPrecondition) {
+        result.status = "no_performer";  // the fit found nothing to fit: a per-frame status
+      } else {
+        return pose.status().WithContext(fmt::format("{} frame {}", source.description(), index));
+      }
+    }
+    result.time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (observer) observer(index, s.performer_found ? s.mask : empty_mask, result);
+    out.push_back(std::move(result));
+    if (progress) progress(index + 1);
+  }
+  if (out.empty()) return FailedPrecondition("{}: no frames", source.description());
+  return out;
+}
+
+std::vector<int> SelectKeyframes(const std::vector<Frame2d>& frames, const KeyframeOptions& options) {
+  std::vector<KeyframeCandidate> c(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i) {
+    c[i].usable = frames[i].status == "ok";
+    for (const SegmentEstimate& e : frames[i].pose.segments) c[i].occluded_count += e.occluded ? 1 : 0;
+    c[i].score = frames[i].pose.score;
+  }
+  return SelectKeyframeIndices(c, options);
+}
+
+StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& frames,
+                                                  const std::vector<int>& keyframes,
+                                                  const UserInputs& inputs,
+                                                  const SolverOptions& options) {
+  SILMOCAP_RETURN_IF_ERROR(options.Validate());
+  const int n = static_cast<int>(frames.size());
+  std::vector<SolvedFrame> out(n);
+  for (int i = 0; i < n; ++i) {
+    out[i].frame = frames[i].frame;
+    out[i].status = frames[i].status;
+    out[i].fit_score = frames[i].status == "ok" ? frames[i].pose.score : 0.0;
+    out[i].time_ms = frames[i].time_ms;
+  }
+  // Key frames: the Taylor lift with the inputs in effect there (Sec. 3.4).
+  std::vector<int> lifted;
+  for (int k : keyframes) {
+    if (k < 0 || k >= n) return OutOfRange("key frame {}: outside the {} solved frames", k, n);
+    if (frames[k].status != "ok") continue;
+    const auto start = std::chrono::steady_clock::now();
+    StatusOr<Lift3dResult> r = LiftTo3d(frames[k].pose, inputs.At(frames[k].frame), options.lift3d);
+    SolvedFrame& f = out[k];
+    f.keyframe = true;
+    f.time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!r.ok()) {
+      f.status = "failed";
+      continue;
+    }
+    f.status = "ok";
+    f.params = r->params;
+    f.joints3d = r->joints3d;
+    f.joints2d = r->joints2d;
+    f.segments = r->segments;
+    f.scale = r->scale;
+    lifted.push_back(k);
+  }
+  // Frames between key frames: interpolation of the key poses (Sec. 3.4 / 4); outside the key
+  // range the nearest key pose is held.
+  for (int i = 0; i < n; ++i) {
+    if (lifted.empty()) break;
+    if (std::binary_search(lifted.begin(), lifted.end(), i)) continue;
+    int a = -1, b = -1;
+    Bracket(lifted, i, &a, &b);
+    if (a < 0) a = b;
+    if (b < 0) b = a;
+    const double t = a == b ? 0.0 : static_cast<double>(i - a) / (b - a);
+    SolvedFrame& f = out[i];
+    f.params = InterpolatePose(out[a].params, out[b].params, t, options.interpolation);
+    f.scale = (1.0 - t) * out[a].scale + t * out[b].scale;
+    f.joints3d = ForwardKinematics(f.params, options.lift3d.body);
+    for (int j = 0; j < kNumJoints; ++j) {
+      // Inverse of the lift's pelvis placement (u = s X, v = -s Y, Eq. 4).
+      f.joints2d[j] = glm::dvec2(f.scale * f.joints3d[j].x, -f.scale * f.joints3d[j].y);
+    }
+    if (frames[i].status == "ok") {
+      f.status = "interpolated";
+      const EffectiveInputs in = inputs.At(frames[i].frame);
+      f.segments = ToPerformerSided(frames[i].pose, in.orientation, f.params.torso_yaw_deg()).segments;
+    }
+  }
+  return out;
+}
+
+Status WriteSolveOutputs(FrameSource& source, const std::vector<Frame2d>& frames,
+                         const std::vector<SolvedFrame>& solved, const SolverOptions& options,
+                         double fps, const std::string& out_dir, bool write_overlays) {
+  namespace fs = std::filesystem;
+  if (solved.empty()) return InvalidArgument("write outputs: no solved frames");
+  if (frames.size() != solved.size()) {
+    return InvalidArgument("write outputs: {} 2D frames but {} solved frames", frames.size(), solved.size());
+  }
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) return Internal("{}: cannot create directory ({})", out_dir, ec.message());
+
+  SILMOCAP_ASSIGN_OR_RETURN(auto poses, AtomicFileWriter::Open((fs::path(out_dir) / "poses.jsonl").string()));
+  for (const SolvedFrame& f : solved) SILMOCAP_RETURN_IF_ERROR(poses->WriteLine(ToJsonLine(f)));
+  SILMOCAP_RETURN_IF_ERROR(poses->Commit());
+
+  // The camera frame is y-up and metric, so it is a valid BVH world as it stands.
+  std::vector<SkeletonPose> skeletons;
+  skeletons.reserve(solved.size());
+  for (const SolvedFrame& f : solved) skeletons.push_back(ToSkeleton(f.params));
+  SILMOCAP_RETURN_IF_ERROR(
+      WriteModelBvh((fs::path(out_dir) / "motion.bvh").string(), skeletons, options.lift3d.body, fps));
+
+  if (!write_overlays) return Status::Ok();
+  const fs::path overlay_dir = fs::path(out_dir) / "overlays";
+  fs::create_directories(overlay_dir, ec);
+  if (ec) return Internal("{}: cannot create directory ({})", overlay_dir.string(), ec.message());
+
+  // The contact sheet holds at most kMaxTiles key frames (evenly spaced) so that its size does
+  // not grow with the video.
+  constexpr int kMaxTiles = 48;
+  std::vector<int> keys;
+  for (const SolvedFrame& f : solved) {
+    if (f.keyframe) keys.push_back(f.frame);
+  }
+  std::vector<int> tiles;  // frames on the sheet
+  const int num_tiles = std::min<int>(kMaxTiles, static_cast<int>(keys.size()));
+  for (int t = 0; t < num_tiles; ++t) {
+    tiles.push_back(keys[static_cast<size_t>(t) * keys.size() / num_tiles]);
+  }
+
+  SILMOCAP_RETURN_IF_ERROR(source.Rewind());
+  SILMOCAP_ASSIGN_OR_RETURN(Silhouetter sil, StartSilhouettes(source, options));
+  std::unique_ptr<ContactSheet> sheet;
+  ImageRgb8 frame;
+  for (size_t index = 0; index < solved.size(); ++index) {
+    SILMOCAP_ASSIGN_OR_RETURN(const bool more, source.Next(&frame));
+    if (!more) {
+      return FailedPrecondition("{}: ended after {} frames on the second pass (expected {})",
+                                source.description(), index, solved.size());
+    }
+    // Re-extract the silhouette (same options, same warm-up: the same mask as the 2D pass).
+    SILMOCAP_ASSIGN_OR_RETURN(ImageGray8 fg, sil.model->Apply(frame, options.silhouette.threshold));
+    SILMOCAP_ASSIGN_OR_RETURN(SilhouetteResult s, sil.extractor->Extract(fg));
+    const ImageRgb8 overlay = DrawOverlay(frame, s.mask, solved[index]);
+    SILMOCAP_RETURN_IF_ERROR(
+        WritePng((overlay_dir / fmt::format("{:06d}.png", index)).string(), overlay));
+    auto it = std::find(tiles.begin(), tiles.end(), solved[index].frame);
+    if (it != tiles.end()) {
+      if (!sheet) {
+        const int tile_w = 320;
+        const int tile_h = std::max(1, static_cast<int>(std::lround(320.0 * frame.height / frame.width)));
+        sheet = std::make_unique<ContactSheet>(num_tiles, 6, tile_w, tile_h);
+      }
+      sheet->Set(static_cast<int>(it - tiles.begin()), overlay, solved[index].frame);
+    }
+  }
+  if (sheet) {
+    SILMOCAP_RETURN_IF_ERROR(WritePng((fs::path(out_dir) / "contact_sheet.png").string(), sheet->image()));
+  }
+  return Status::Ok();
+}
+
+}  // namespace silmocap

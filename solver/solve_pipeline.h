@@ -45,12 +45,18 @@ struct Frame2d {
 };
 
 using ProgressCallback = std::function<void(int frames_done)>;
+// Called once per frame of the 2D pass with the frame index, the performer's silhouette (0/255,
+// all 0 without a performer) and the frame's 2D result; the silhouette is only valid during the
+// call (the evaluation harness scores it against the true mask without storing it).
+using FrameObserver =
+    std::function<void(int frame, const ImageGray8& silhouette, const Frame2d& result)>;
 
 // Streams every frame of `source` through background estimation, silhouette extraction and the
 // 2D fit. Memory: O(warm-up frames + one frame) images, plus the small per-frame 2D results.
 // A frame without a performer gets status "no_performer"; the run goes on.
 StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source, const SolverOptions& options,
-                                               const ProgressCallback& progress = {});
+                                               const ProgressCallback& progress = {},
+                                               const FrameObserver& observer = {});
 
 // Key frames of a solved 2D sequence (indices into `frames`, sorted, unique; never a
 // "no_performer" frame).
@@ -58,7 +64,11 @@ std::vector<int> SelectKeyframes(const std::vector<Frame2d>& frames, const Keyfr
 
 // Lifts the key frames with the user's inputs and interpolates the frames between them. Frames
 // before the first / after the last key frame hold the nearest key pose. Returns one SolvedFrame
-// per input frame, in order.
+// per input frame, in order: key frames have status "ok" (or "failed" when the lift rejected the
+// 2D pose) and the performer-sided 2D joints that were lifted; frames between have status
+// "interpolated" and joints2d = the orthographic projection (u = s X, v = -s Y) of their
+// interpolated 3D joints; frames without a performer keep status "no_performer" but still carry
+// the interpolated pose so that the BVH has one continuous motion.
 StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& frames,
                                                   const std::vector<int>& keyframes,
                                                   const UserInputs& inputs,
