@@ -1,6 +1,7 @@
 #include "solver/contour_analysis.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <numbers>
@@ -56,22 +57,42 @@ std::vector<ScanRun> RowRuns(const BitMask& mask, int y) {
 
 double FindAngle(const ContourCurve& curve, glm::dvec2 from) {
   if (curve.empty()) return 270.0;
-  // Mean and covariance of the run edge points.
-  double sx = 0, sy = 0;
-  const double n = 2.0 * curve.size();
+  // The contour points: the uncut run ends, in two groups (left ends, right ends), i.e. the
+  // limb's two sides.
+  std::array<std::vector<glm::dvec2>, 2> sides;
   for (const ScanRun& r : curve) {
-    sx += r.x_begin + (r.x_end + 1.0);
-    sy += 2.0 * (r.y + 0.5);
+    if (!r.begin_cut) sides[0].emplace_back(r.x_begin, r.y + 0.5);
+    if (!r.end_cut) sides[1].emplace_back(r.x_end + 1.0, r.y + 0.5);
   }
-  const glm::dvec2 c(sx / n, sy / n);
-  double cxx = 0, cxy = 0, cyy = 0;
-  for (const ScanRun& r : curve) {
-    for (double x : {static_cast<double>(r.x_begin), r.x_end + 1.0}) {
-      const double dx = x - c.x, dy = (r.y + 0.5) - c.y;
-      cxx += dx * dx;
-      cxy += dx * dy;
-      cyy += dy * dy;
+  if (sides[0].empty() && sides[1].empty()) return 270.0;
+  glm::dvec2 c(0.0);
+  for (const auto& side : sides) {
+    for (const glm::dvec2& q : side) c += q;
+  }
+  c /= static_cast<double>(sides[0].size() + sides[1].size());
+  // Two parallel lines with a common direction: the pooled within-side scatter (each side about
+  // its own centroid). Pooling all points about one centroid would mix in the limb's width,
+  // which wins over its length for a short piece (a 38-line piece of a 23-pixel-wide leg).
+  auto scatter = [](const std::vector<glm::dvec2>& pts, glm::dvec2 centre, double* xx, double* xy,
+                    double* yy) {
+    for (const glm::dvec2& q : pts) {
+      const double dx = q.x - centre.x, dy = q.y - centre.y;
+      *xx += dx * dx;
+      *xy += dx * dy;
+      *yy += dy * dy;
     }
+  };
+  double cxx = 0, cxy = 0, cyy = 0;
+  for (const auto& side : sides) {
+    if (side.empty()) continue;
+    glm::dvec2 m(0.0);
+    for (const glm::dvec2& q : side) m += q;
+    m /= static_cast<double>(side.size());
+    scatter(side, m, &cxx, &cxy, &cyy);
+  }
+  if (cxx + cyy < 1e-9) {  // each side a single point: fall back to the chord between them
+    cxx = cxy = cyy = 0;
+    for (const auto& side : sides) scatter(side, c, &cxx, &cxy, &cyy);
   }
   // Principal axis of the 2x2 covariance.
   const double theta = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);
@@ -183,22 +204,21 @@ ContourCurve ExtractArmCurve(const BitMask& silhouette, int y0, int y1,
       // Outside the edge: the run's first pixel ends at least one pixel left of it.
       if (r.x_begin + 1.0 > edge - 1.0) continue;
       const int clip = static_cast<int>(std::floor(edge)) - 1;
-      curve.push_back({y, r.x_begin, std::min(r.x_end, clip)});
+      curve.push_back({y, r.x_begin, std::min(r.x_end, clip), false, r.x_end >= clip});
     } else {
       const ScanRun& r = runs.back();
       if (r.x_end < edge + 1.0) continue;
       const int clip = static_cast<int>(std::ceil(edge));
-      curve.push_back({y, std::max(r.x_begin, clip), r.x_end});
+      curve.push_back({y, std::max(r.x_begin, clip), r.x_end, r.x_begin <= clip, false});
     }
   }
   return curve;
 }
 
-LowerLegScan ScanLowerLegs(const BitMask& silhouette, int y0, int y1, double leg_width_px) {
+LowerLegScan ScanLowerLegs(const BitMask& silhouette, int y0, int y1) {
   LowerLegScan out;
   y0 = std::max(y0, 0);
   y1 = std::min(y1, silhouette.height);
-  const int w = std::max(1, static_cast<int>(std::lround(leg_width_px)));
   for (int y = y0; y < y1; ++y) {
     const std::vector<ScanRun> runs = RowRuns(silhouette, y);
     if (runs.empty()) continue;
@@ -208,8 +228,8 @@ LowerLegScan ScanLowerLegs(const BitMask& silhouette, int y0, int y1, double leg
     out.right_lines.push_back(r);
     if (runs.size() == 1) {
       ++out.merged_rows;
-      out.left_curve.push_back({y, l.x_begin, std::min(l.x_end, l.x_begin + w - 1)});
-      out.right_curve.push_back({y, std::max(r.x_begin, r.x_end - w + 1), r.x_end});
+      out.left_curve.push_back({y, l.x_begin, l.x_end, false, true});
+      out.right_curve.push_back({y, r.x_begin, r.x_end, true, false});
     } else {
       out.left_curve.push_back(l);
       out.right_curve.push_back(r);

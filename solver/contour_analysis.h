@@ -10,11 +10,15 @@
 
 namespace silmocap {
 
-// One horizontal run of silhouette pixels: row y, pixels x_begin..x_end inclusive.
+// One horizontal run of silhouette pixels: row y, pixels x_begin..x_end inclusive. An end is
+// "cut" when it is not a contour point of the limb (the run was clipped at the torso edge, or it
+// is where the limb merges with another on that scan line); FindAngle ignores cut ends.
 struct ScanRun {
   int y = 0;
   int x_begin = 0;
   int x_end = 0;
+  bool begin_cut = false;
+  bool end_cut = false;
 };
 // A limb curve: at most one run per scan line, in scan-line (top to bottom) order.
 using ContourCurve = std::vector<ScanRun>;
@@ -22,11 +26,14 @@ using ContourCurve = std::vector<ScanRun>;
 // The runs of row y, left to right.
 std::vector<ScanRun> RowRuns(const BitMask& mask, int y);
 
-// FindAngle of a point list. Our reading: a total-least-squares (PCA) line through both boundary
-// points of every run (the pixel edges x_begin and x_end + 1 at the row centre). Both edges of a
-// limb are parallel to its axis, so the fit follows the axis for any orientation; a chord from
-// the first to the last point, or a fit of y on x / x on y, breaks down for limbs near horizontal
-// (all runs on a few rows) or near vertical respectively. The line is undirected; it is oriented
+// FindAngle of a point list. Our reading: a total-least-squares (PCA) fit of two parallel lines,
+// one through the left ends and one through the right ends of the runs (the pixel edges x_begin
+// and x_end + 1 at the row centre, cut ends left out), i.e. the principal axis of the pooled
+// scatter of each side about its own centroid. Both sides of a limb are parallel to its axis, so
+// the fit follows the axis at any inclination; a fit of x on y breaks down for limbs near
+// horizontal, and a chord from the first to the last point uses two points only. Limitation: an
+// arm held horizontally and touching the torso leaves only its hand end on the scan lines (the
+// other end is cut), whose line is vertical: scan lines cannot see such an arm. The line is undirected; it is oriented
 // to point away from `from` (the limb's proximal joint): the returned image-plane angle (degrees,
 // [0, 360), 0 = image right, 90 = up) is that of the direction d with d . (centroid - from) >= 0.
 // An empty curve returns 270 (straight down).
@@ -73,19 +80,20 @@ bool LowerLegsCross(const std::vector<ScanRun>& left_lines, const std::vector<Sc
 // Arm curve (GetLeftArmCurve / GetRightArmCurve). For each row y in [y0, y1), `torso_edge_x[y -
 // y0]` is the x of the model torso's outer edge on that side; the arm is the outermost run that
 // starts at least one pixel outside that edge, clipped at the edge (an arm touching the torso
-// merges with it on the scan line). Rows without such a run are skipped.
+// merges with it on the scan line; the clipped end is marked cut). Rows without such a run are
+// skipped.
 ContourCurve ExtractArmCurve(const BitMask& silhouette, int y0, int y1,
                              const std::vector<double>& torso_edge_x, bool image_left);
 
 // Lower-leg curves (GetLeft/RightLowerKneeCurve) and line lists (KneeScanLinesLeft/Right) over
 // rows [y0, y1): the left-most and right-most run of each row. In a row where the two are the
-// same run (the legs touch), the curve entry is narrowed to `leg_width_px` from that run's outer
-// edge, so the line fit of one leg is not pulled by the other.
+// same run (the legs touch), only the run's outer end is a contour point of each leg: the inner
+// end is marked cut, so the line fit of one leg is not pulled by the other.
 struct LowerLegScan {
   ContourCurve left_curve, right_curve;
   std::vector<ScanRun> left_lines, right_lines;
   int merged_rows = 0;  // rows where left-most == right-most run
 };
-LowerLegScan ScanLowerLegs(const BitMask& silhouette, int y0, int y1, double leg_width_px);
+LowerLegScan ScanLowerLegs(const BitMask& silhouette, int y0, int y1);
 
 }  // namespace silmocap

@@ -249,19 +249,20 @@ double Fitter::TorsoX() const {
 
 void Fitter::FitArms() {
   const Pose2d p = Compose();
-  const ModelRect torso = SegmentRect(p, body_, s_, Segment::kTorso);
-  int ty0 = 0, ty1 = 0;
-  RectRowRange(torso, &ty0, &ty1);
+  // The torso's outer edges, extended above the neck and below the pelvis as a strip along the
+  // torso axis (the head is narrower than the torso, so it never reads as an arm).
+  ModelRect torso = SegmentRect(p, body_, s_, Segment::kTorso);
+  const glm::dvec2 axis = glm::normalize(Dir(seg_[Index(Segment::kTorso)].angle_deg));
+  torso.a -= axis * h_;
+  torso.b += axis * h_;
   // Arm region: from the top of the silhouette (a raised arm) down to the pelvis row; below it
   // the legs would be taken for arms.
   const int y0 = static_cast<int>(std::floor(top_y_));
   const int y1 = static_cast<int>(std::ceil(p.joints_px[Index(Joint::kPelvis)].y));
   std::vector<double> left_edge, right_edge;
   for (int y = y0; y < y1; ++y) {
-    // Rows above or below the torso use the torso's span on its nearest row.
-    const int yy = std::clamp(y, ty0, std::max(ty0, ty1 - 1));
     int x0 = 0, x1 = 0;
-    if (!RectRowSpan(torso, yy, &x0, &x1)) {
+    if (!RectRowSpan(torso, y, &x0, &x1)) {
       x0 = x1 = static_cast<int>(std::lround(pelvis_.x));
     }
     left_edge.push_back(x0);
@@ -309,8 +310,13 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
   // bottom of the silhouette.
   const int y0 = static_cast<int>(std::floor(top_y_ + h_ * 123.0 / 175.0));
   const int y1 = static_cast<int>(std::ceil(top_y_ + h_));
-  const LowerLegScan scan = ScanLowerLegs(sil_, y0, y1, body_.diameter(Segment::kLeftLowerLeg) * s_);
-  auto leg_angle = [&](const ContourCurve& c) {
+  const LowerLegScan scan = ScanLowerLegs(sil_, y0, y1);
+  // The first and last scan lines of a lower-leg curve cut across the knee (where the upper and
+  // lower rectangles overlap) and across the foot end, whose edge is perpendicular to the leg;
+  // we drop half a leg diameter of lines at each end so the fit sees the leg's sides only.
+  const int trim = static_cast<int>(0.5 * body_.diameter(Segment::kLeftLowerLeg) * s_);
+  auto leg_angle = [&](ContourCurve c) {
+    if (static_cast<int>(c.size()) > 4 * trim) c = GetPoints(c, trim, static_cast<int>(c.size()) - 1 - trim);
     if (c.empty()) return 270.0;
     // Orient away from a point above the curve's first line (the knee side).
     const ScanRun& f = c.front();

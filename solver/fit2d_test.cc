@@ -1,1 +1,115 @@
-// placeholder: filled by its owner
+#include "solver/fit2d.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+namespace silmocap {
+namespace {
+
+// A model pose with the arms away from the body and the legs apart, drawn into a mask.
+struct Drawn {
+  Pose2d truth;
+  ImageGray8 mask;
+};
+
+Drawn DrawKnownPose(const std::array<double, kNumSegments>& angles, double height_px = 300.0,
+                    int width = 400, int height = 400) {
+  std::array<SegmentEstimate, kNumSegments> segs{};
+  for (int i = 0; i < kNumSegments; ++i) segs[i].angle_deg = angles[i];
+  // The model height equals the bounding-box height only for an upright, straight pose; place
+  // the pelvis so that the head top is at y = 40.
+  Drawn d;
+  d.truth = ComposePose2d({200.0, 40.0 + height_px * 77.0 / 175.0}, height_px, segs, 1.0, 0.5);
+  d.mask = ImageGray8(width, height);
+  DrawPose2dModel(d.truth, 0.5, &d.mask);
+  return d;
+}
+
+std::array<double, kNumSegments> ArmsOutLegsApart() {
+  std::array<double, kNumSegments> a{};
+  a[Index(Segment::kHead)] = 90.0;
+  a[Index(Segment::kTorso)] = 90.0;
+  a[Index(Segment::kLeftUpperArm)] = 225.0;   // down-left, away from the body
+  a[Index(Segment::kLeftLowerArm)] = 200.0;   // bent at the elbow
+  a[Index(Segment::kRightUpperArm)] = 320.0;  // down-right
+  a[Index(Segment::kRightLowerArm)] = 340.0;
+  a[Index(Segment::kLeftUpperLeg)] = 260.0;
+  a[Index(Segment::kLeftLowerLeg)] = 255.0;
+  a[Index(Segment::kRightUpperLeg)] = 280.0;
+  a[Index(Segment::kRightLowerLeg)] = 285.0;
+  return a;
+}
+
+TEST(FitPose2d, RecoversJointsOfDrawnModelPose) {
+  const Drawn d = DrawKnownPose(ArmsOutLegsApart());
+  Fit2dSummary summary;
+  const StatusOr<Pose2d> fit = FitPose2d(d.mask, Fit2dOptions{}, &summary);
+  ASSERT_TRUE(fit.ok()) << fit.status().message();
+  const double h = fit->height_px;
+  EXPECT_GT(h, 0.0);
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double err = glm::length(fit->joints_px[j] - d.truth.joints_px[j]);
+    EXPECT_LT(err, 0.04 * h) << JointName(JointAt(j)) << " error " << err << " px";
+  }
+  EXPECT_GT(fit->score, 0.85);
+  EXPECT_FALSE(summary.legs_crossed);
+}
+
+TEST(FitPose2d, BitPackedAndPlainGiveIdenticalFits) {
+  const Drawn d = DrawKnownPose(ArmsOutLegsApart(), 250.0);
+  Fit2dOptions plain;
+  plain.use_bitpacked = false;
+  const StatusOr<Pose2d> a = FitPose2d(d.mask, Fit2dOptions{});
+  const StatusOr<Pose2d> b = FitPose2d(d.mask, plain);
+  ASSERT_TRUE(a.ok() && b.ok());
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_EQ(a->joints_px[j].x, b->joints_px[j].x);
+    EXPECT_EQ(a->joints_px[j].y, b->joints_px[j].y);
+  }
+  EXPECT_EQ(a->score, b->score);
+}
+
+TEST(FitPose2d, EmptyMaskIsNoPerformerError) {
+  const StatusOr<Pose2d> fit = FitPose2d(ImageGray8(64, 64), Fit2dOptions{});
+  ASSERT_FALSE(fit.ok());
+  EXPECT_EQ(fit.status().code(), StatusCode::kFailedPrecondition);
+  EXPECT_NE(fit.status().message().find("no performer"), std::string::npos);
+}
+
+TEST(FitPose2d, ZeroSizeMaskIsAnError) {
+  EXPECT_FALSE(FitPose2d(ImageGray8(), Fit2dOptions{}).ok());
+}
+
+TEST(Fit2dOptions, InvalidValuesNameTheField) {
+  Fit2dOptions o;
+  o.angle_divisions = 0;
+  EXPECT_NE(o.Validate().message().find("fit2d.angle_divisions = 0"), std::string::npos);
+  o = Fit2dOptions{};
+  o.normalized_height_px = 10;
+  EXPECT_NE(o.Validate().message().find("fit2d.normalized_height_px"), std::string::npos);
+  o = Fit2dOptions{};
+  o.min_step_angle_deg = 0.0;
+  EXPECT_NE(o.Validate().message().find("fit2d.min_step_angle_deg"), std::string::npos);
+  o = Fit2dOptions{};
+  o.limits.hip_min_deg = 310.0;
+  EXPECT_NE(o.Validate().message().find("fit2d.limits"), std::string::npos);
+  o = Fit2dOptions{};
+  o.torso_depth_ratio = 0.0;
+  EXPECT_NE(o.Validate().message().find("fit2d.torso_depth_ratio"), std::string::npos);
+  o = Fit2dOptions{};
+  o.min_corner_distance = 0;
+  EXPECT_NE(o.Validate().message().find("fit2d.min_corner_distance"), std::string::npos);
+  EXPECT_TRUE(Fit2dOptions{}.Validate().ok());
+  // FitPose2d reports the invalid option instead of fitting.
+  o = Fit2dOptions{};
+  o.foreshortening_divisions = 1;
+  const StatusOr<Pose2d> fit = FitPose2d(DrawKnownPose(ArmsOutLegsApart()).mask, o);
+  ASSERT_FALSE(fit.ok());
+  EXPECT_EQ(fit.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(fit.status().message().find("fit2d.foreshortening_divisions"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace silmocap
