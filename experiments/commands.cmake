@@ -1,3 +1,9 @@
 # render_command.cc: renderer owner; solve_command.cc: solver-pipeline owner; the rest: harness.
 list(APPEND EXPERIMENTS_SRCS render_command.cc solve_command.cc run_command.cc report_command.cc
      sweep_command.cc gate_command.cc)
+list(APPEND EXPERIMENTS_SRCS config.cc)
+list(APPEND EXPERIMENTS_SRCS build_info.cc)
+set_source_files_properties(build_info.cc PROPERTIES
+  COMPILE_DEFINITIONS "SILMOCAP_YAML_CPP_VERSION=\"${yaml-cpp_VERSION}\""
+  INCLUDE_DIRECTORIES "${OpenCV_INCLUDE_DIRS}")
+list(APPEND EXPERIMENTS_TESTS config_test.cc)

@@ -1,0 +1,91 @@
+// Experiment configuration (issue 4 part 4): one YAML file names the clip, the render, the body,
+// the key-frame policy, the simulated user and every solver option. Keys are dotted paths
+// (`render.size`, `solver.fit2d.angle_divisions`); unknown keys, wrong types and out-of-range
+// values are errors naming file:line, key, value and the violated constraint (pbrt-v4 style:
+// an unused parameter is an error, not a silent no-op).
+//
+// Example (experiments/paper_walk.yaml):
+//   name: paper_walk
+//   motion: {path: data/mocap/131_01.bvh, frames: "40:122:1", fps: 25}
+//   render: {camera: orthographic, size: 640x480, noise: 2.0, seed: 7}
+//   keyframes: "every:5"
+//   user: {click_noise_px: 2.0}
+//   solver: {fit2d: {angle_divisions: 8}}
+//   paper: {ours: 60, taylor: 290}
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/status.h"
+#include "solver/solve_pipeline.h"
+#include "synth/render_sequence.h"
+
+namespace silmocap {
+
+// The simulated user (eval/simulated_user.h) and the Taylor-style baseline's clicks.
+struct ExperimentUserOptions {
+  double click_noise_px = 2.0;            // Gaussian sigma of a simulated click (px), >= 0
+  double occlusion_tolerance = 0.1;       // joint correction when the automatic joint is further
+                                          // than this fraction of the segment length, > 0
+  double foreshortening_threshold = 0.95; // direction needed below this projected/true ratio,
+                                          // (0, 1]
+  uint64_t seed = 1;                      // click-noise generator seed
+};
+
+// The paper's published input counts for the experiment this config mirrors (Sec. 4).
+struct PaperReference {
+  std::optional<int> ours;
+  std::optional<int> taylor;
+};
+
+struct ExperimentConfig {
+  std::string name = "experiment";
+  // motion.*, render.*, body.*: what the renderer gets (synth/render_sequence.h).
+  RenderOptions render;
+  // `keyframes`: "every:K" | "list:A,B,..." | "auto" | "auto:W" (solver/keyframes.h).
+  std::string keyframes = "every:5";
+  ExperimentUserOptions user;
+  // solver.*: delegated to experiments/solver_keys.h.
+  SolverOptions solver;
+  PaperReference paper;
+};
+
+// Loads a config file onto the defaults. `provenance:` (written by WriteResolvedConfig) is
+// accepted and ignored, so a resolved config can be run again.
+StatusOr<ExperimentConfig> LoadConfigFile(const std::string& path);
+StatusOr<ExperimentConfig> LoadConfigString(const std::string& text, const std::string& where);
+
+// Applies one `key=value` override (the CLI's --set), with the same validation as a file; errors
+// start with "--set key=value:".
+Status ApplyOverride(ExperimentConfig* config, const std::string& key_equals_value);
+Status ApplyOverrides(ExperimentConfig* config, const std::vector<std::string>& overrides);
+
+// Sets one dotted key from its YAML scalar text. Errors: "key = value: constraint" or
+// "key: unknown key".
+Status SetConfigValue(ExperimentConfig* config, const std::string& key, const std::string& value);
+
+// Every key with its current value as text, in canonical order (what the resolved YAML holds).
+std::vector<std::pair<std::string, std::string>> ListConfigValues(const ExperimentConfig& config);
+// The value of one key as text (kNotFound for an unknown key).
+StatusOr<std::string> GetConfigValue(const ExperimentConfig& config, const std::string& key);
+
+// The resolved config as YAML (nested maps, canonical key order) without provenance.
+std::string ConfigToYaml(const ExperimentConfig& config);
+// Stable 16-hex-digit hash of ConfigToYaml (FNV-1a 64).
+std::string ConfigHash(const ExperimentConfig& config);
+// Hash of the render-relevant part only (motion.*, render.*, body.*): the render cache key.
+std::string RenderHash(const ExperimentConfig& config);
+// 16-hex-digit FNV-1a 64 of any text.
+std::string HashText(const std::string& text);
+
+// ConfigToYaml plus a `provenance:` block (git revision of `source_dir`, seeds, library
+// versions, config hash), written atomically.
+std::string ResolvedConfigYaml(const ExperimentConfig& config, const std::string& source_dir);
+Status WriteResolvedConfig(const ExperimentConfig& config, const std::string& source_dir,
+                           const std::string& path);
+
+}  // namespace silmocap
