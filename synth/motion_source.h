@@ -36,8 +36,9 @@ Status ParseFrameRange(const std::string& text, int* start, int* end, int* step)
 
 struct MotionClip {
   // World-frame poses (y up, metres), one per selected frame. Directions and torso_left come from
-  // the source; pelvis is the source root position converted to metres and scaled by
-  // model height / source height, so the stride matches the model's legs.
+  // the source (synth/joint_map.h); pelvis is the midpoint of the source hips (or the mapped
+  // pelvis joint) scaled by model / source torso + leg length, which converts any source unit to
+  // metres and makes the stride match the model's legs.
   std::vector<SkeletonPose> poses;
   double fps = 0.0;                 // rate of `poses` (after resampling and step)
   std::vector<double> source_time_s;  // time in the source clip of each pose
