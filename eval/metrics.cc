@@ -192,7 +192,7 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
                         double height_m) {
   SubsetMetrics m;
   std::vector<double> j_px, j_pct, ang, mpjae, pa, accel;
-  std::array<std::vector<double>, kNumSegments> seg_ang, seg_mpjae;
+  std::array<std::vector<double>, kNumSegments> seg_j2d, seg_ang, seg_mpjae;
   int pck5 = 0, pck10 = 0, time_n = 0;
   double time_sum = 0.0;
   for (int idx : subset) {
@@ -216,6 +216,7 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
       if (f.joint_err_px[j] <= 0.10 * height_px) ++pck10;
     }
     for (int i = 0; i < kNumSegments; ++i) {
+      seg_j2d[i].push_back(f.joint_err_pct[Index(DistalJoint(SegmentAt(i)))]);
       if (std::isfinite(f.angle_err_deg[i])) {
         ang.push_back(f.angle_err_deg[i]);
         seg_ang[i].push_back(f.angle_err_deg[i]);
@@ -263,6 +264,7 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
   }
   m.time_ms_per_frame = time_n > 0 ? time_sum / time_n : kNaN;
   for (int i = 0; i < kNumSegments; ++i) {
+    m.segment[i].joint2d_err_pct_height = ComputeErrorStats(seg_j2d[i]);
     m.segment[i].angle2d_err_deg = ComputeErrorStats(seg_ang[i]);
     m.segment[i].mpjae_deg = ComputeErrorStats(seg_mpjae[i]);
     m.segment[i].depth_dir_error_rate =
@@ -301,6 +303,7 @@ void AddSubset(const std::string& prefix,
   out->emplace_back(prefix + "time_ms_per_frame", m.time_ms_per_frame);
   for (int i = 0; i < kNumSegments; ++i) {
     const std::string seg = prefix + "segment." + std::string(SegmentName(SegmentAt(i))) + ".";
+    AddStats(seg + "joint2d_err_pct_height", m.segment[i].joint2d_err_pct_height, out);
     AddStats(seg + "angle2d_err_deg", m.segment[i].angle2d_err_deg, out);
     AddStats(seg + "mpjae_deg", m.segment[i].mpjae_deg, out);
     out->emplace_back(seg + "depth_dir_error_rate", m.segment[i].depth_dir_error_rate);

@@ -67,6 +67,8 @@ struct MetricsOptions {
 };
 
 struct SegmentMetrics {
+  // 2D error of the segment's distal joint (the joint the segment places), % of image height.
+  ErrorStats joint2d_err_pct_height;
   ErrorStats angle2d_err_deg;  // wrapped |estimated - true| image-plane angle, in [0, 180]
   ErrorStats mpjae_deg;        // angle between true and estimated 3D directions, in [0, 180]
   int depth_dir_count = 0;     // frames where the truth is noticeably foreshortened
@@ -154,7 +156,8 @@ void SetUserInputs(const InputCounts& inputs, int baseline_inputs, SequenceMetri
 //   joint2d_err_px.{mean,median,p95}, joint2d_err_pct_height.{mean,median,p95},
 //   pck_0.05, pck_0.10, angle2d_err_deg.{...}, mpjae_deg.{...}, pa_mpjpe_pct_height.{...},
 //   depth_dir_error_rate, depth_dir_count, lr_swap_rate, accel_err_pct_height,
-//   time_ms_per_frame, segment.<segment>.{angle2d_err_deg.*, mpjae_deg.*, depth_dir_error_rate},
+//   time_ms_per_frame, segment.<segment>.{joint2d_err_pct_height.*, angle2d_err_deg.*,
+//   mpjae_deg.*, depth_dir_error_rate},
 // then (top level only) silhouette_{iou,precision,recall,f_measure}.{mean,median,p95},
 // inputs, inputs_orientation, inputs_directions, inputs_joints, baseline_inputs, input_ratio.
 // The order is fixed (not alphabetical) and the same for every sequence.

@@ -239,6 +239,27 @@ TEST(ComputeSequenceMetrics, AccelerationErrorOfOneJitteredFrame) {
   EXPECT_NEAR(m->all.accel_err_pct_height, 100.0 * (0.02 / 14.0) / body.Height(), 1e-9);
 }
 
+TEST(ComputeSequenceMetrics, KeyFrameSubsetSeesOnlyKeyFrames) {
+  const BodyDimensions body = Table1Body();
+  const auto truth = Sequence(4, body);
+  std::vector<SolvedFrame> solved;
+  for (const auto& t : truth) solved.push_back(PerfectSolve(t, t.frame == 0 || t.frame == 3));
+  // Errors only on the interpolated frames: the right ankle is 7 px off.
+  solved[1].joints2d[Index(Joint::kRightAnkle)].x += 7.0;
+  solved[2].joints2d[Index(Joint::kRightAnkle)].y -= 7.0;
+  auto m = ComputeSequenceMetrics(truth, solved, body);
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(m->keyframes.frames, 2);
+  EXPECT_NEAR(m->keyframes.joint2d_err_px.mean, 0.0, 1e-9);
+  EXPECT_NEAR(m->all.joint2d_err_px.mean, 14.0 / 60.0, 1e-9);
+  const auto& ankle = m->all.segment[Index(Segment::kRightLowerLeg)].joint2d_err_pct_height;
+  EXPECT_EQ(ankle.count, 4);
+  EXPECT_NEAR(ankle.mean, 100.0 * (14.0 / 4.0) / 175.0, 1e-9);
+  const auto flat = Flatten(*m);
+  EXPECT_NEAR(Get(flat, "keyframes.segment.right_lower_leg.joint2d_err_pct_height.mean"), 0.0,
+              1e-9);
+}
+
 TEST(ComputeSequenceMetrics, RejectsMismatchedFrames) {
   const BodyDimensions body = Table1Body();
   const auto truth = Sequence(2, body);
