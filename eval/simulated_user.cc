@@ -74,6 +74,10 @@ StatusOr<std::vector<const FrameTruth*>> KeyframeTruths(const std::vector<FrameT
     if (it == by_frame.end()) {
       return InvalidArgument("keyframes[{}] = {}: no ground truth for this frame", k, keyframes[k]);
     }
+    if (!(it->second->scale > 0.0) || !std::isfinite(it->second->scale)) {
+      return InvalidArgument("truth frame {}: scale = {}: must be > 0", keyframes[k],
+                             it->second->scale);
+    }
     out.push_back(it->second);
   }
   return out;

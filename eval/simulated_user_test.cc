@@ -153,6 +153,11 @@ TEST(SimulateUser, RejectsBadArguments) {
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.status().message().find("keyframes[1] = 9"), std::string::npos);
   EXPECT_FALSE(SimulateUserWithoutCorrections(truth, {1, 1}, {}, &c).ok());
+  auto no_scale = truth;
+  no_scale[2].scale = 0.0;
+  auto z = SimulateTaylorClicks(no_scale, {0, 2}, body, {});
+  ASSERT_FALSE(z.ok());
+  EXPECT_NE(z.status().message().find("truth frame 2: scale = 0"), std::string::npos);
   SimulatedUserOptions bad;
   bad.occlusion_tolerance = 0.0;
   auto b = SimulateUserWithoutCorrections(truth, {0}, bad, &c);
