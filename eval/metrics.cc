@@ -129,7 +129,10 @@ FrameSamples MeasureFrame(const FrameTruth& t,
     // Camera z points toward the camera, so the nearer end has the larger z. An estimate with
     // no depth at all (dz = 0, an unforeshortened lift) claims the proximal end: it is wrong
     // whenever the truth's distal end is nearer, which is the honest count for "no answer".
-    if (t.segments[i].foreshortening < options.foreshortening_threshold) {
+    // The head is left out: it has no direction of its own (it shares the torso's tilt,
+    // core/pose.h) and the user is never asked for one (eval/simulated_user.cc rule 2).
+    if (SegmentAt(i) != Segment::kHead &&
+        t.segments[i].foreshortening < options.foreshortening_threshold) {
       const NearerEnd est_near = est_3d.z > 0.0 ? NearerEnd::kDistal : NearerEnd::kProximal;
       fs.depth_counted[i] = true;
       fs.depth_error[i] = est_near != t.segments[i].nearer_end;

@@ -58,7 +58,8 @@ StatusOr<MaskScores> CompareMasks(const ImageGray8& estimated, const ImageGray8&
 
 struct MetricsOptions {
   // Depth-direction errors are counted only on segments whose TRUE foreshortening is below this
-  // (a nearly parallel segment has no meaningful nearer end). Range (0, 1].
+  // (a nearly parallel segment has no meaningful nearer end), and never on the head (it has no
+  // direction of its own). Range (0, 1].
   double foreshortening_threshold = 0.95;
   // In-plane angle errors are skipped for a segment shorter than this on the image, in the
   // truth or the estimate (its angle is undefined). Pixels, range >= 0.

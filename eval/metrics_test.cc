@@ -178,7 +178,10 @@ TEST(ComputeSequenceMetrics, DepthDirectionErrorOnlyWhereForeshortened) {
   PoseParams p = StandingPose();
   p.set_tilt_deg(Segment::kLeftUpperLeg, 40.0);  // foreshortening cos 40 = 0.77
   p.set_tilt_deg(Segment::kRightUpperLeg, 10.0);  // cos 10 = 0.985: not counted at 0.95
-  const FrameTruth t = TruthOf(0, p, body);
+  FrameTruth t = TruthOf(0, p, body);
+  // A foreshortened head whose nearer end the estimate gets wrong is never counted.
+  t.segments[Index(Segment::kHead)].foreshortening = 0.5;
+  t.segments[Index(Segment::kHead)].nearer_end = NearerEnd::kDistal;
   PoseParams q = p;
   q.set_tilt_deg(Segment::kLeftUpperLeg, -40.0);   // wrong nearer end
   q.set_tilt_deg(Segment::kRightUpperLeg, -10.0);  // also wrong, but not counted
@@ -190,6 +193,7 @@ TEST(ComputeSequenceMetrics, DepthDirectionErrorOnlyWhereForeshortened) {
   EXPECT_EQ(m->all.depth_dir_errors, 1);
   EXPECT_DOUBLE_EQ(m->all.depth_dir_error_rate, 1.0);
   EXPECT_DOUBLE_EQ(m->all.segment[Index(Segment::kLeftUpperLeg)].depth_dir_error_rate, 1.0);
+  EXPECT_TRUE(std::isnan(m->all.segment[Index(Segment::kHead)].depth_dir_error_rate));
   // A stricter threshold excludes the 0.77 segment too; a looser one includes the 0.985 one.
   MetricsOptions strict;
   strict.foreshortening_threshold = 0.5;
