@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/background_segm.hpp>
 #include <utility>
@@ -33,23 +34,85 @@ ImageRgb8 ToImageRgb8(const cv::Mat& rgb) {
   return out;
 }
 
-// mask = 255 where the Euclidean RGB distance between `a` and `b` (8UC3)
-// exceeds `threshold`. Vectorised OpenCV passes rather than a per-pixel loop:
-// this runs three times per frame (issue 5's >= 50 frames/s pipeline floor).
-// `scratch` buffers are reused across frames.
-struct DistanceScratch {
-  cv::Mat diff8, diff32, dist2;
-};
+// Sets mask[i] = 255 where the squared Euclidean RGB distance between pixel i
+// of `a` and `b` exceeds `threshold2`, else 0; `n` pixels, interleaved RGB.
+// This runs three times per frame (issue 5's >= 50 frames/s pipeline floor), so
+// it is one fused pass with OpenCV's universal intrinsics (16 pixels per step,
+// exact integer arithmetic) instead of a chain of absdiff / convertTo /
+// multiply / transform / compare passes, which measured ~2x slower here.
+void DistanceMaskRow(const uint8_t* a,
+                     const uint8_t* b,
+                     uint8_t* mask,
+                     int n,
+                     uint32_t threshold2) {
+  int i = 0;
+#if CV_SIMD128
+  const cv::v_uint32x4 limit = cv::v_setall_u32(threshold2);
+  for (; i + 16 <= n; i += 16) {
+    cv::v_uint8x16 ar, ag, ab, br, bg, bb;
+    cv::v_load_deinterleave(a + 3 * i, ar, ag, ab);
+    cv::v_load_deinterleave(b + 3 * i, br, bg, bb);
+    cv::v_uint16x8 r0, r1, g0, g1, b0, b1;
+    cv::v_expand(cv::v_absdiff(ar, br), r0, r1);
+    cv::v_expand(cv::v_absdiff(ag, bg), g0, g1);
+    cv::v_expand(cv::v_absdiff(ab, bb), b0, b1);
+    cv::v_uint32x4 s0, s1, s2, s3, t0, t1;
+    cv::v_mul_expand(r0, r0, s0, s1);
+    cv::v_mul_expand(g0, g0, t0, t1);
+    s0 += t0;
+    s1 += t1;
+    cv::v_mul_expand(b0, b0, t0, t1);
+    s0 += t0;
+    s1 += t1;
+    cv::v_mul_expand(r1, r1, s2, s3);
+    cv::v_mul_expand(g1, g1, t0, t1);
+    s2 += t0;
+    s3 += t1;
+    cv::v_mul_expand(b1, b1, t0, t1);
+    s2 += t0;
+    s3 += t1;
+    // Comparison lanes are all ones or zero; saturating packs turn them into
+    // 255 or 0.
+    const cv::v_uint16x8 lo = cv::v_pack(s0 > limit, s1 > limit);
+    const cv::v_uint16x8 hi = cv::v_pack(s2 > limit, s3 > limit);
+    cv::v_store(mask + i, cv::v_pack(lo, hi));
+  }
+#endif
+  for (; i < n; ++i) {
+    const int dr = a[3 * i] - b[3 * i];
+    const int dg = a[3 * i + 1] - b[3 * i + 1];
+    const int db = a[3 * i + 2] - b[3 * i + 2];
+    mask[i] = static_cast<uint32_t>(dr * dr + dg * dg + db * db) > threshold2
+                  ? 255
+                  : 0;
+  }
+}
+
+// mask (8UC1, allocated if needed) = 255 where the Euclidean RGB distance
+// between `a` and `b` (8UC3, same size) exceeds `threshold` (0..442).
 void ColourDistanceMask(const cv::Mat& a,
                         const cv::Mat& b,
                         double threshold,
-                        DistanceScratch* scratch,
                         cv::Mat* mask) {
-  cv::absdiff(a, b, scratch->diff8);
-  scratch->diff8.convertTo(scratch->diff32, CV_32F);
-  cv::multiply(scratch->diff32, scratch->diff32, scratch->diff32);
-  cv::transform(scratch->diff32, scratch->dist2, cv::Matx13f(1.f, 1.f, 1.f));
-  cv::compare(scratch->dist2, threshold * threshold, *mask, cv::CMP_GT);
+  mask->create(a.rows, a.cols, CV_8UC1);
+  // d > threshold  <=>  d^2 > floor(threshold^2) for integer d^2.
+  const uint32_t threshold2 =
+      static_cast<uint32_t>(std::floor(threshold * threshold));
+  if (a.isContinuous() && b.isContinuous() && mask->isContinuous()) {
+    DistanceMaskRow(a.ptr<uint8_t>(),
+                    b.ptr<uint8_t>(),
+                    mask->ptr<uint8_t>(),
+                    a.rows * a.cols,
+                    threshold2);
+    return;
+  }
+  for (int y = 0; y < a.rows; ++y) {
+    DistanceMaskRow(a.ptr<uint8_t>(y),
+                    b.ptr<uint8_t>(y),
+                    mask->ptr<uint8_t>(y),
+                    a.cols,
+                    threshold2);
+  }
 }
 
 // Clears foreground pixels that look like a cast shadow on the background:
@@ -160,8 +223,7 @@ class AdaptiveModel final : public BackgroundModel {
       }
       const cv::Mat image = WrapRgb(frame);
       cv::Mat foreground(height_, width_, CV_8UC1, out.pixels.data());
-      ColourDistanceMask(
-          image, background8_, threshold, &scratch_, &foreground);
+      ColourDistanceMask(image, background8_, threshold, &foreground);
       if (options_.suppress_shadows) {
         SuppressShadows(image, background8_, options_, &foreground);
       }
@@ -170,9 +232,9 @@ class AdaptiveModel final : public BackgroundModel {
       // nothing is known, so nothing adapts.
       if (previous_count_ >= 2) {
         ColourDistanceMask(
-            image, previous1_, options_.motion_threshold, &scratch_, &moving_);
+            image, previous1_, options_.motion_threshold, &moving_);
         ColourDistanceMask(
-            image, previous2_, options_.motion_threshold, &scratch_, &moving2_);
+            image, previous2_, options_.motion_threshold, &moving2_);
         cv::bitwise_and(moving_, moving2_, moving_);
         if (options_.update_guard_px > 0) {
           const int size = 2 * options_.update_guard_px + 1;
@@ -220,13 +282,9 @@ class AdaptiveModel final : public BackgroundModel {
       // conservative test: a pixel of frame t is static when it differs from
       // neither neighbour t-1 nor t+1 (the same three frames, centred).
       std::vector<cv::Mat> changed(n - 1);
-      DistanceScratch scratch;
       for (int t = 0; t + 1 < n; ++t) {
-        ColourDistanceMask(warmup_[t],
-                           warmup_[t + 1],
-                           options_.motion_threshold,
-                           &scratch,
-                           &changed[t]);
+        ColourDistanceMask(
+            warmup_[t], warmup_[t + 1], options_.motion_threshold, &changed[t]);
       }
       for (int t = 0; t < n; ++t) {
         cv::Mat moving = cv::Mat::zeros(height_, width_, CV_8UC1);
@@ -279,7 +337,6 @@ class AdaptiveModel final : public BackgroundModel {
   cv::Mat background32_;  // 32FC3: the adaptation accumulates in float
   cv::Mat previous1_, previous2_;
   int previous_count_ = 0;
-  DistanceScratch scratch_;
   cv::Mat moving_, moving2_, guard_, update_;
 };
 
