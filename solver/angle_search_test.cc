@@ -1,1 +1,97 @@
-// placeholder: filled by its owner
+#include "solver/angle_search.h"
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "solver/model_drawer.h"
+#include "solver/similarity.h"
+
+namespace silmocap {
+namespace {
+
+glm::dvec2 Dir(double a_deg) {
+  const double a = a_deg * std::numbers::pi / 180.0;
+  return {std::cos(a), -std::sin(a)};  // image coordinates, 90 deg = up
+}
+
+// A straight limb of 80 px, 14 px wide, hanging off (100, 60) at `angle_deg`, drawn as the
+// silhouette; Algorithm 1 draws hypotheses of the same limb.
+TEST(SearchAngle, StraightLimbAtKnownAngleWithinOneDegree) {
+  const glm::dvec2 joint(100.0, 60.0);
+  for (double truth : {243.7, 255.0, 270.0, 281.3, 299.0}) {
+    BitMask sil(200, 200);
+    DrawRect({joint, joint + 80.0 * Dir(truth), 14.0}, &sil);
+    BitMask model(200, 200);
+    auto score = [&](double a) {
+      model.Clear();
+      DrawRect({joint, joint + 80.0 * Dir(a), 14.0}, &model);
+      return Similarity(sil, model);
+    };
+    const IntervalSearchSummary r = SearchAngle(240.0, 300.0, IntervalSearchOptions{}, score);
+    EXPECT_NEAR(r.best_value, truth, 1.0) << truth;
+    EXPECT_GT(r.best_similarity, 0.9);
+    EXPECT_GT(r.evaluations, r.iterations);
+  }
+}
+
+TEST(SearchAngle, NarrowsTheIntervalAsAppendixA) {
+  // Over [45, 135] with 8 divisions and a 1 degree minimum step the interval goes 90, 22.5,
+  // 5.625, 1.40625 (4 passes), and each pass tries interval / step + 1 = 9 angles (the <= glyph).
+  std::vector<double> tried;
+  auto score = [&](double a) {
+    tried.push_back(a);
+    return 1.0 / (1.0 + std::fabs(a - 100.0));
+  };
+  const IntervalSearchSummary r = SearchAngle(45.0, 135.0, IntervalSearchOptions{}, score);
+  EXPECT_EQ(r.iterations, 4);
+  EXPECT_EQ(r.evaluations, 36);
+  ASSERT_EQ(tried.size(), 36u);
+  EXPECT_DOUBLE_EQ(tried.front(), 45.0);
+  EXPECT_NEAR(tried[8], 135.0, 1e-9);  // both ends of the first interval are tried
+  EXPECT_NEAR(r.best_value, 100.0, 0.2);
+}
+
+TEST(SearchAngle, KeepsTheBestSoFarAcrossIterations) {
+  // A score that only rewards the very first hypothesis: later (narrower) passes never beat it.
+  int calls = 0;
+  auto score = [&](double) { return ++calls == 1 ? 0.9 : 0.1; };
+  const IntervalSearchSummary r = SearchAngle(240.0, 300.0, IntervalSearchOptions{}, score);
+  EXPECT_DOUBLE_EQ(r.best_value, 240.0);
+  EXPECT_DOUBLE_EQ(r.best_similarity, 0.9);
+}
+
+TEST(SearchRatio, KnownForeshorteningWithinFiveHundredths) {
+  const glm::dvec2 joint(60.0, 40.0);
+  const double full = 90.0;
+  for (double truth : {0.35, 0.6, 0.82, 1.0}) {
+    BitMask sil(160, 160);
+    DrawRect({joint, joint + truth * full * Dir(300.0), 16.0}, &sil);
+    BitMask model(160, 160);
+    auto score = [&](double ratio) {
+      model.Clear();
+      DrawRect({joint, joint + ratio * full * Dir(300.0), 16.0}, &model);
+      return Similarity(sil, model);
+    };
+    IntervalSearchOptions o;
+    o.divisions = 5;
+    o.min_step = 1.0 / full;  // Algorithm 6: minimumStepRatio = 1 / length
+    const IntervalSearchSummary r = SearchRatio(o, score);
+    EXPECT_NEAR(r.best_value, truth, 0.05) << truth;
+  }
+}
+
+TEST(IntervalSearchOptions, RejectsBadValues) {
+  IntervalSearchOptions o;
+  o.divisions = 1;
+  EXPECT_NE(o.Validate().message().find("divisions = 1"), std::string::npos);
+  o = IntervalSearchOptions{};
+  o.min_step = 0.0;
+  EXPECT_FALSE(o.Validate().ok());
+  EXPECT_TRUE(IntervalSearchOptions{}.Validate().ok());
+}
+
+}  // namespace
+}  // namespace silmocap

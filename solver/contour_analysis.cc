@@ -55,24 +55,21 @@ std::vector<ScanRun> RowRuns(const BitMask& mask, int y) {
   return runs;
 }
 
-double FindAngle(const ContourCurve& curve, glm::dvec2 from) {
-  if (curve.empty()) return 270.0;
-  // The contour points: the uncut run ends, in two groups (left ends, right ends), i.e. the
-  // limb's two sides.
-  std::array<std::vector<glm::dvec2>, 2> sides;
-  for (const ScanRun& r : curve) {
-    if (!r.begin_cut) sides[0].emplace_back(r.x_begin, r.y + 0.5);
-    if (!r.end_cut) sides[1].emplace_back(r.x_end + 1.0, r.y + 0.5);
-  }
-  if (sides[0].empty() && sides[1].empty()) return 270.0;
-  glm::dvec2 c(0.0);
-  for (const auto& side : sides) {
-    for (const glm::dvec2& q : side) c += q;
-  }
-  c /= static_cast<double>(sides[0].size() + sides[1].size());
-  // Two parallel lines with a common direction: the pooled within-side scatter (each side about
-  // its own centroid). Pooling all points about one centroid would mix in the limb's width,
-  // which wins over its length for a short piece (a 38-line piece of a 23-pixel-wide leg).
+namespace {
+
+using Sides = std::array<std::vector<glm::dvec2>, 2>;
+
+glm::dvec2 Centroid(const std::vector<glm::dvec2>& pts) {
+  glm::dvec2 m(0.0);
+  for (const glm::dvec2& q : pts) m += q;
+  return pts.empty() ? m : m / static_cast<double>(pts.size());
+}
+
+// The common direction of two parallel lines, one per side: the principal axis of the pooled
+// scatter of each side about its own centroid. Pooling all points about one centroid would mix
+// in the limb's width, which wins over its length for a short piece (a 38-line piece of a
+// 23-pixel-wide leg).
+glm::dvec2 ParallelSidesDirection(const Sides& sides) {
   auto scatter = [](const std::vector<glm::dvec2>& pts, glm::dvec2 centre, double* xx, double* xy,
                     double* yy) {
     for (const glm::dvec2& q : pts) {
@@ -83,20 +80,47 @@ double FindAngle(const ContourCurve& curve, glm::dvec2 from) {
     }
   };
   double cxx = 0, cxy = 0, cyy = 0;
-  for (const auto& side : sides) {
-    if (side.empty()) continue;
-    glm::dvec2 m(0.0);
-    for (const glm::dvec2& q : side) m += q;
-    m /= static_cast<double>(side.size());
-    scatter(side, m, &cxx, &cxy, &cyy);
-  }
+  for (const auto& side : sides) scatter(side, Centroid(side), &cxx, &cxy, &cyy);
   if (cxx + cyy < 1e-9) {  // each side a single point: fall back to the chord between them
+    std::vector<glm::dvec2> all(sides[0]);
+    all.insert(all.end(), sides[1].begin(), sides[1].end());
     cxx = cxy = cyy = 0;
-    for (const auto& side : sides) scatter(side, c, &cxx, &cxy, &cyy);
+    scatter(all, Centroid(all), &cxx, &cxy, &cyy);
   }
-  // Principal axis of the 2x2 covariance.
   const double theta = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);
-  glm::dvec2 d(std::cos(theta), std::sin(theta));  // image coordinates (y down)
+  return {std::cos(theta), std::sin(theta)};
+}
+
+}  // namespace
+
+double FindAngle(const ContourCurve& curve, glm::dvec2 from, bool trim_outliers) {
+  // The contour points: the uncut run ends, in two groups (left ends, right ends), i.e. the
+  // limb's two sides.
+  Sides sides;
+  for (const ScanRun& r : curve) {
+    if (!r.begin_cut) sides[0].emplace_back(r.x_begin, r.y + 0.5);
+    if (!r.end_cut) sides[1].emplace_back(r.x_end + 1.0, r.y + 0.5);
+  }
+  const size_t total = sides[0].size() + sides[1].size();
+  if (total == 0) return 270.0;
+  glm::dvec2 d = ParallelSidesDirection(sides);
+  // One trimmed refit: the scan lines that cross a limb's end caps (perpendicular to its axis)
+  // put points between the two side lines; points farther than kOutlierPx from their side's
+  // line are dropped and the direction refitted (pixel quantisation alone stays within ~0.7 px).
+  constexpr double kOutlierPx = 1.5;
+  Sides kept;
+  for (int k = 0; k < 2; ++k) {
+    const glm::dvec2 m = Centroid(sides[k]);
+    for (const glm::dvec2& q : sides[k]) {
+      const glm::dvec2 e = q - m;
+      if (std::fabs(e.x * d.y - e.y * d.x) <= kOutlierPx) kept[k].push_back(q);
+    }
+  }
+  const size_t kept_total = kept[0].size() + kept[1].size();
+  if (trim_outliers && kept_total < total && kept_total >= 4) d = ParallelSidesDirection(kept);
+  glm::dvec2 c(0.0);
+  for (const auto& side : sides) c += Centroid(side) * static_cast<double>(side.size());
+  c /= static_cast<double>(total);
   if (glm::dot(d, c - from) < 0.0) d = -d;
   return Wrap360(std::atan2(-d.y, d.x) * kRadToDeg);
 }
@@ -106,6 +130,12 @@ ContourCurve GetPoints(const ContourCurve& curve, int first, int last) {
   last = std::min(last, static_cast<int>(curve.size()) - 1);
   if (first > last) return {};
   return ContourCurve(curve.begin() + first, curve.begin() + last + 1);
+}
+
+ContourCurve TrimCurveEnds(const ContourCurve& curve, int lines) {
+  const int n = static_cast<int>(curve.size());
+  if (lines <= 0 || n <= 4 * lines) return curve;
+  return GetPoints(curve, lines, n - 1 - lines);
 }
 
 double AngleDifferenceDeg(double a_deg, double b_deg) {

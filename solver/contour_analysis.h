@@ -36,8 +36,10 @@ std::vector<ScanRun> RowRuns(const BitMask& mask, int y);
 // other end is cut), whose line is vertical: scan lines cannot see such an arm. The line is undirected; it is oriented
 // to point away from `from` (the limb's proximal joint): the returned image-plane angle (degrees,
 // [0, 360), 0 = image right, 90 = up) is that of the direction d with d . (centroid - from) >= 0.
-// An empty curve returns 270 (straight down).
-double FindAngle(const ContourCurve& curve, glm::dvec2 from);
+// An empty curve returns 270 (straight down). With `trim_outliers`, points more than 1.5 px off
+// their side's line (scan lines crossing the limb's end caps or a neighbouring segment) are
+// dropped and the line refitted once.
+double FindAngle(const ContourCurve& curve, glm::dvec2 from, bool trim_outliers = true);
 // Entries [first, last] (inclusive, clipped) of a curve: the pseudocode's GetPoints.
 ContourCurve GetPoints(const ContourCurve& curve, int first, int last);
 
@@ -52,8 +54,15 @@ double AngleDifferenceDeg(double a_deg, double b_deg);
 // piece shrink to one run, whose line fit is meaningless (its two edges define a horizontal
 // line); we read minimumCornerDistance as a distance from both ends: i in
 // [min_corner_distance, n - 1 - min_corner_distance]. Returns -1 when no corner qualifies.
+// The scan lines across the limb's end caps must be removed by the caller (see TrimCurveEnds):
+// a short first piece made mostly of an end cap fits a line across the limb and would win.
 int FindElbowCorner(const ContourCurve& curve, glm::dvec2 from, int min_corner_distance,
                     double min_corner_angle_diff_deg);
+
+// Drops `lines` entries at each end of a curve (kept whole when it is too short for that).
+// Interpretation: the paper's scan lines also cross a limb's end caps, whose edges are
+// perpendicular to the limb; we drop half a limb diameter of lines at each end.
+ContourCurve TrimCurveEnds(const ContourCurve& curve, int lines);
 
 // Algorithm 3 (FindArmAngles) with the elbow from Algorithm 4.
 struct ArmAngles {

@@ -288,7 +288,9 @@ void Fitter::FitArms() {
       up.occluded = lo.occluded = true;
       continue;
     }
-    const ArmAngles a = FindArmAngles(curve, p.joints_px[Index(side.shoulder)],
+    // The hand's end cap (and the shoulder's, for an arm clear of the torso) is not arm contour.
+    const int trim = static_cast<int>(0.5 * body_.diameter(side.upper) * s_);
+    const ArmAngles a = FindArmAngles(TrimCurveEnds(curve, trim), p.joints_px[Index(side.shoulder)],
                                       o_.min_corner_distance, o_.min_corner_angle_diff_deg);
     up.angle_deg = a.upper_deg;
     lo.angle_deg = a.lower_deg;
@@ -315,8 +317,8 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
   // lower rectangles overlap) and across the foot end, whose edge is perpendicular to the leg;
   // we drop half a leg diameter of lines at each end so the fit sees the leg's sides only.
   const int trim = static_cast<int>(0.5 * body_.diameter(Segment::kLeftLowerLeg) * s_);
-  auto leg_angle = [&](ContourCurve c) {
-    if (static_cast<int>(c.size()) > 4 * trim) c = GetPoints(c, trim, static_cast<int>(c.size()) - 1 - trim);
+  auto leg_angle = [&](const ContourCurve& full) {
+    const ContourCurve c = TrimCurveEnds(full, trim);
     if (c.empty()) return 270.0;
     // Orient away from a point above the curve's first line (the knee side).
     const ScanRun& f = c.front();
