@@ -236,19 +236,30 @@ class AdaptiveModel final : public BackgroundModel {
         ColourDistanceMask(
             image, previous2_, options_.motion_threshold, &moving2_);
         cv::bitwise_and(moving_, moving2_, moving_);
+        // Interpretation of "B adapts where no motion is seen": also not where
+        // the frame is foreground (nor within update_guard_px of it), so that
+        // a performer who stops is not absorbed into the background.
         if (options_.update_guard_px > 0) {
           const int size = 2 * options_.update_guard_px + 1;
           cv::dilate(
               foreground,
               guard_,
               cv::getStructuringElement(cv::MORPH_RECT, cv::Size(size, size)));
-          cv::bitwise_or(moving_, guard_, moving_);
         } else {
-          cv::bitwise_or(moving_, foreground, moving_);
+          foreground.copyTo(guard_);
         }
-        cv::bitwise_not(moving_, update_);
+        cv::bitwise_or(moving_, guard_, update_);
+        cv::bitwise_not(update_, update_);
         cv::accumulateWeighted(
             image, background32_, options_.adaptation_rate, update_);
+        if (options_.stale_foreground_rate > 0.0) {
+          // Foreground without motion: a ghost of a wrong initial background
+          // (or a performer standing still) fades at the slower rate.
+          cv::bitwise_not(moving_, moving_);
+          cv::bitwise_and(moving_, guard_, update_);
+          cv::accumulateWeighted(
+              image, background32_, options_.stale_foreground_rate, update_);
+        }
         background32_.convertTo(background8_, CV_8UC3);
       }
       std::swap(previous1_, previous2_);
@@ -454,6 +465,11 @@ Status BackgroundOptions::Validate() const {
     return InvalidArgument(
         "background.update_guard_px = {}: must be in [0, 100]",
         update_guard_px);
+  }
+  if (!(stale_foreground_rate >= 0.0 && stale_foreground_rate < 1.0)) {
+    return InvalidArgument(
+        "background.stale_foreground_rate = {}: must be in [0, 1)",
+        stale_foreground_rate);
   }
   if (!(shadow_min_brightness > 0.0 && shadow_min_brightness < 1.0)) {
     return InvalidArgument(

@@ -35,6 +35,13 @@ struct BackgroundOptions {
   // also excluded from the adaptation within this many pixels (>= 0), so that
   // the performer's blurred or noisy rim does not leak into the background.
   int update_guard_px = 2;
+  // Collins/median: adaptation rate in [0, 1) for foreground pixels where no
+  // motion is seen. 0 (default) never adapts under the silhouette, as the
+  // paper's method is read here. A small rate (e.g. 0.005) lets a wrong initial
+  // background fade (the "ghost" of a performer who stood still during the
+  // warm-up), at the price of absorbing a performer who stands still for
+  // about 1 / rate frames.
+  double stale_foreground_rate = 0.0;
   // Collins/median: a foreground pixel that is darker than the background by a
   // factor in [shadow_min_brightness, shadow_max_brightness] (0 < min <= max <
   // 1) and whose chromaticity (r, g, b) / (r + g + b) differs by at most

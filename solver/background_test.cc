@@ -195,6 +195,47 @@ TEST(CollinsBackground, AdaptsToLightingButNotToStandingPerformer) {
   EXPECT_LT(MeanAbsError(estimate, truth, under_performer), 3.0);
 }
 
+// A performer who stands still through the whole warm-up is (unavoidably) in
+// the initial background; when they leave, the uncovered background is a
+// "ghost" foreground. It persists by default (the silhouette is never adapted)
+// and fades with stale_foreground_rate > 0.
+TEST(CollinsBackground, StaleForegroundRateRemovesGhost) {
+  const ImageRgb8 truth = MakeTexturedBackground(kWidth, kHeight, 7);
+  const BoundingBox initial{20, 40, 20, 40};
+  const ImageGray8 ghost = BoxMask(kWidth, kHeight, initial);
+  for (double rate : {0.0, 0.02}) {
+    BackgroundOptions options;
+    options.stale_foreground_rate = rate;
+    auto model = MakeModel(options);
+    ASSERT_NE(model, nullptr);
+    for (int t = 0; t < options.warmup_frames; ++t) {
+      ASSERT_TRUE(
+          model->Learn(ComposeFrame(truth, initial, RectanglePaint{}, 2, t))
+              .ok());
+    }
+    ImageGray8 mask;
+    for (int t = 0; t < 300; ++t) {
+      // Walks away to the right half and back and forth there.
+      const int x = 80 + (t % 40 < 20 ? t % 20 : 20 - t % 20) * 2;
+      auto m = model->Apply(
+          ComposeFrame(truth, {x, 40, 20, 40}, RectanglePaint{}, 2, 50 + t),
+          30.0);
+      ASSERT_TRUE(m.ok());
+      mask = std::move(m).value();
+    }
+    int ghost_pixels = 0;
+    for (size_t i = 0; i < mask.pixels.size(); ++i) {
+      ghost_pixels += ghost.pixels[i] && mask.pixels[i];
+    }
+    const int area = initial.width * initial.height;
+    if (rate == 0.0) {
+      EXPECT_GT(ghost_pixels, area * 9 / 10);
+    } else {
+      EXPECT_LT(ghost_pixels, area / 20);
+    }
+  }
+}
+
 TEST(ShadowSuppression, DarkerSameChromaticityIsNotForeground) {
   const ImageRgb8 truth = MakeTexturedBackground(kWidth, kHeight, 4);
   const BoundingBox box{60, 30, 20, 40};
@@ -358,6 +399,10 @@ TEST(BackgroundOptions, ValidateNamesFieldValueAndConstraint) {
   EXPECT_NE(
       o.Validate().message().find("background.shadow_max_brightness = 0.2"),
       std::string::npos);
+  o = {};
+  o.stale_foreground_rate = 1.0;
+  EXPECT_EQ(o.Validate().message(),
+            "background.stale_foreground_rate = 1: must be in [0, 1)");
   o = {};
   o.mog2_var_threshold = 0;
   EXPECT_NE(o.Validate().message().find("background.mog2_var_threshold = 0"),
