@@ -80,12 +80,13 @@ class Scorer {
     ++evaluations_;
     if (!bitpacked_) return ScorePlain(moving);
     int y0 = sil_.height, y1 = 0;
+    prepared_.clear();
     for (const ModelRect& r : moving) {
-      int a = 0, b = 0;
-      RectRowRange(r, &a, &b);
-      if (a >= b) continue;
-      y0 = std::min(y0, a);
-      y1 = std::max(y1, b);
+      const PreparedRect pr = Prepare(r);
+      if (!pr.valid || pr.y0 >= pr.y1) continue;
+      prepared_.push_back(pr);
+      y0 = std::min(y0, pr.y0);
+      y1 = std::max(y1, pr.y1);
     }
     y0 = std::max(y0, 0);
     y1 = std::min(y1, sil_.height);
@@ -93,7 +94,7 @@ class Scorer {
     const int words = sil_.words_per_row;
     for (int y = y0; y < y1; ++y) {
       std::copy(static_model_.row(y), static_model_.row(y) + words, row_buf_.begin());
-      for (const ModelRect& r : moving) DrawRectRow(r, y, sil_.width, row_buf_.data());
+      for (const PreparedRect& r : prepared_) DrawRectRow(r, y, sil_.width, row_buf_.data());
       c -= row_counts_[y];
       c += CountRow(sil_.row(y), row_buf_.data(), words);
     }
@@ -118,6 +119,7 @@ class Scorer {
   OverlapCounts total_;
   std::vector<uint64_t> row_buf_;
   std::vector<ModelRect> static_rects_;
+  std::vector<PreparedRect> prepared_;
   ImageGray8 sil8_, canvas8_;
   int evaluations_ = 0;
 };
@@ -361,32 +363,52 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
 // head and limb angles, each tried at +-step with the step halved four times. Only strict
 // improvements are accepted, so S never decreases.
 void Fitter::Refine() {
-  static constexpr std::array<Segment, 9> kRefined = {
-      Segment::kHead,         Segment::kLeftUpperArm,  Segment::kLeftLowerArm,
-      Segment::kRightUpperArm, Segment::kRightLowerArm, Segment::kLeftUpperLeg,
-      Segment::kLeftLowerLeg,  Segment::kRightUpperLeg, Segment::kRightLowerLeg};
-  scorer_.SetStatic({});
-  auto all_rects = [&]() {
-    const Pose2d p = Compose();
-    std::vector<ModelRect> r;
-    for (int i = 0; i < kNumSegments; ++i) r.push_back(SegmentRect(p, body_, s_, SegmentAt(i)));
-    return r;
+  // Each refined segment moves with the segments hanging off it; the rest is static, so a
+  // hypothesis redraws only that chain (the same caching as the paper's searches).
+  struct Chain {
+    Segment seg;
+    std::vector<Segment> moving;
   };
-  double best = scorer_.Score(all_rects());
+  const std::array<Chain, 9> chains = {
+      Chain{Segment::kHead, {Segment::kHead}},
+      Chain{Segment::kLeftUpperArm, {Segment::kLeftUpperArm, Segment::kLeftLowerArm}},
+      Chain{Segment::kLeftLowerArm, {Segment::kLeftLowerArm}},
+      Chain{Segment::kRightUpperArm, {Segment::kRightUpperArm, Segment::kRightLowerArm}},
+      Chain{Segment::kRightLowerArm, {Segment::kRightLowerArm}},
+      Chain{Segment::kLeftUpperLeg, {Segment::kLeftUpperLeg, Segment::kLeftLowerLeg}},
+      Chain{Segment::kLeftLowerLeg, {Segment::kLeftLowerLeg}},
+      Chain{Segment::kRightUpperLeg, {Segment::kRightUpperLeg, Segment::kRightLowerLeg}},
+      Chain{Segment::kRightLowerLeg, {Segment::kRightLowerLeg}},
+  };
   for (int pass = 0; pass < o_.refine_passes; ++pass) {
     for (double step = o_.refine_step_deg; step >= o_.refine_step_deg / 8.0 - 1e-12; step *= 0.5) {
-      for (Segment seg : kRefined) {
-        SegmentEstimate& e = seg_[Index(seg)];
+      for (const Chain& chain : chains) {
+        SegmentEstimate& e = seg_[Index(chain.seg)];
         if (e.occluded) continue;
+        std::array<bool, kNumSegments> in_chain{};
+        for (Segment m : chain.moving) in_chain[Index(m)] = true;
+        Pose2d p = Compose();
+        std::vector<ModelRect> fixed;
+        for (int i = 0; i < kNumSegments; ++i) {
+          if (!in_chain[i]) fixed.push_back(SegmentRect(p, body_, s_, SegmentAt(i)));
+        }
+        scorer_.SetStatic(fixed);
+        auto chain_rects = [&]() {
+          const Pose2d q = Compose();
+          std::vector<ModelRect> r;
+          for (Segment m : chain.moving) r.push_back(SegmentRect(q, body_, s_, m));
+          return r;
+        };
         const double a0 = e.angle_deg;
+        double best = scorer_.Score(chain_rects());
         double best_a = a0;
         for (double da : {-step, step}) {
           e.angle_deg = a0 + da;
-          if (seg == Segment::kHead &&
+          if (chain.seg == Segment::kHead &&
               (e.angle_deg < o_.limits.neck_min_deg || e.angle_deg > o_.limits.neck_max_deg)) {
             continue;
           }
-          const double sc = scorer_.Score(all_rects());
+          const double sc = scorer_.Score(chain_rects());
           if (sc > best) {
             best = sc;
             best_a = e.angle_deg;

@@ -25,32 +25,37 @@ bool Corners(const ModelRect& r, std::array<glm::dvec2, 4>* c) {
 
 }  // namespace
 
-void RectRowRange(const ModelRect& r, int* y0, int* y1) {
+PreparedRect Prepare(const ModelRect& r) {
+  PreparedRect p;
   std::array<glm::dvec2, 4> c;
-  if (!Corners(r, &c)) {
-    *y0 = *y1 = 0;
-    return;
-  }
+  if (!Corners(r, &c)) return p;
+  p.valid = true;
   double lo = c[0].y, hi = c[0].y;
-  for (const auto& p : c) {
-    lo = std::min(lo, p.y);
-    hi = std::max(hi, p.y);
+  for (int i = 0; i < 4; ++i) {
+    p.corners[i] = c[i];
+    lo = std::min(lo, c[i].y);
+    hi = std::max(hi, c[i].y);
   }
   // Row y is covered only if its centre y + 0.5 lies in [lo, hi].
-  *y0 = static_cast<int>(std::ceil(lo - 0.5));
-  *y1 = static_cast<int>(std::floor(hi - 0.5)) + 1;
-  if (*y1 < *y0) *y1 = *y0;
+  p.y0 = static_cast<int>(std::ceil(lo - 0.5));
+  p.y1 = std::max(p.y0, static_cast<int>(std::floor(hi - 0.5)) + 1);
+  return p;
 }
 
-bool RectRowSpan(const ModelRect& r, int y, int* x0, int* x1) {
-  std::array<glm::dvec2, 4> c;
-  if (!Corners(r, &c)) return false;
+void RectRowRange(const ModelRect& r, int* y0, int* y1) {
+  const PreparedRect p = Prepare(r);
+  *y0 = p.y0;
+  *y1 = p.y1;
+}
+
+bool RectRowSpan(const PreparedRect& r, int y, int* x0, int* x1) {
+  if (!r.valid || y < r.y0 || y >= r.y1) return false;
   const double yc = y + 0.5;
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (int i = 0; i < 4; ++i) {
-    const glm::dvec2& p = c[i];
-    const glm::dvec2& q = c[(i + 1) % 4];
+    const glm::dvec2& p = r.corners[i];
+    const glm::dvec2& q = r.corners[(i + 1) % 4];
     if ((p.y - yc) * (q.y - yc) > 0.0) continue;  // edge entirely above or below the line
     if (p.y == q.y) {
       lo = std::min({lo, p.x, q.x});
@@ -67,7 +72,11 @@ bool RectRowSpan(const ModelRect& r, int y, int* x0, int* x1) {
   return *x0 <= *x1;
 }
 
-void DrawRectRow(const ModelRect& r, int y, int width, uint64_t* row_words) {
+bool RectRowSpan(const ModelRect& r, int y, int* x0, int* x1) {
+  return RectRowSpan(Prepare(r), y, x0, x1);
+}
+
+void DrawRectRow(const PreparedRect& r, int y, int width, uint64_t* row_words) {
   int x0 = 0, x1 = 0;
   if (!RectRowSpan(r, y, &x0, &x1)) return;
   x0 = std::max(x0, 0);
@@ -85,22 +94,24 @@ void DrawRectRow(const ModelRect& r, int y, int width, uint64_t* row_words) {
   row_words[w1] |= last;
 }
 
+void DrawRectRow(const ModelRect& r, int y, int width, uint64_t* row_words) {
+  DrawRectRow(Prepare(r), y, width, row_words);
+}
+
 void DrawRect(const ModelRect& r, BitMask* canvas) {
-  int y0 = 0, y1 = 0;
-  RectRowRange(r, &y0, &y1);
-  y0 = std::max(y0, 0);
-  y1 = std::min(y1, canvas->height);
-  for (int y = y0; y < y1; ++y) DrawRectRow(r, y, canvas->width, canvas->row(y));
+  const PreparedRect p = Prepare(r);
+  const int y0 = std::max(p.y0, 0);
+  const int y1 = std::min(p.y1, canvas->height);
+  for (int y = y0; y < y1; ++y) DrawRectRow(p, y, canvas->width, canvas->row(y));
 }
 
 void DrawRect(const ModelRect& r, ImageGray8* canvas, uint8_t value) {
-  int y0 = 0, y1 = 0;
-  RectRowRange(r, &y0, &y1);
-  y0 = std::max(y0, 0);
-  y1 = std::min(y1, canvas->height);
+  const PreparedRect p = Prepare(r);
+  const int y0 = std::max(p.y0, 0);
+  const int y1 = std::min(p.y1, canvas->height);
   for (int y = y0; y < y1; ++y) {
     int x0 = 0, x1 = 0;
-    if (!RectRowSpan(r, y, &x0, &x1)) continue;
+    if (!RectRowSpan(p, y, &x0, &x1)) continue;
     x0 = std::max(x0, 0);
     x1 = std::min(x1, canvas->width - 1);
     for (int x = x0; x <= x1; ++x) canvas->at(x, y) = value;

@@ -24,6 +24,16 @@ void RectRowRange(const ModelRect& r, int* y0, int* y1);
 // zero-length or zero-width rectangle covers nothing (its area is zero).
 bool RectRowSpan(const ModelRect& r, int y, int* x0, int* x1);
 
+// A rectangle with its corners and row range computed once, for drawing many rows.
+struct PreparedRect {
+  bool valid = false;
+  glm::dvec2 corners[4];
+  int y0 = 0, y1 = 0;  // rows [y0, y1) it may cover
+};
+PreparedRect Prepare(const ModelRect& r);
+bool RectRowSpan(const PreparedRect& r, int y, int* x0, int* x1);
+void DrawRectRow(const PreparedRect& r, int y, int width, uint64_t* row_words);
+
 void DrawRect(const ModelRect& r, BitMask* canvas);
 void DrawRect(const ModelRect& r, ImageGray8* canvas, uint8_t value = 255);
 // ORs the rectangle's span on row y into `row_words` (a row of a canvas `width` pixels wide).
