@@ -307,7 +307,7 @@ Status ParseMotion(Lexer& lex, BvhClip* clip) {
   if (!ParseInt(frames_text, &num_frames) || num_frames < 0) {
     return lex.Error(line_no, fmt::format("expected a frame count >= 0, found '{}'", frames_text));
   }
-  if (num_frames * static_cast<long>(clip->num_channels) > kMaxValues) {
+  if (num_frames > kMaxValues || num_frames * static_cast<long>(clip->num_channels) > kMaxValues) {
     return lex.Error(line_no, fmt::format("{} frames of {} channels is more than the {} values "
                                           "supported", num_frames, clip->num_channels, kMaxValues));
   }

@@ -9,6 +9,8 @@
 namespace silmocap {
 namespace {
 
+constexpr double kMaxFps = 1000.0;
+
 // Parses all of `s` as an int; false for empty text, trailing characters or overflow.
 bool ParseWholeInt(std::string_view s, int* out) {
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
@@ -27,6 +29,8 @@ Status MotionOptions::Validate() const {
   if (!std::isfinite(fps) || fps < 0.0) {
     return InvalidArgument("motion.fps = {}: must be > 0 (0 keeps the clip's own rate)", fps);
   }
+  // An upper bound keeps a typo (fps 25000) from asking for millions of resampled frames.
+  if (fps > kMaxFps) return InvalidArgument("motion.fps = {}: must be <= {}", fps, kMaxFps);
   if (start < 0) return InvalidArgument("motion.start = {}: must be >= 0", start);
   if (end != -1 && end <= start) {
     return InvalidArgument("motion.end = {}: must be > start ({}) or -1 for the end of the clip", end,

@@ -20,7 +20,8 @@ namespace silmocap {
 struct MotionOptions {
   std::string path;              // BVH file
   std::string joint_map = "auto";
-  // Resample the clip to this rate first (frames per second, > 0); 0 keeps the clip's own rate.
+  // Resample the clip to this rate first (frames per second, in (0, 1000]); 0 keeps the clip's
+  // own rate. Callers that take --fps from a user should reject an explicit 0 themselves.
   // Rotations are interpolated by quaternion slerp, root positions linearly.
   double fps = 0.0;
   // Frames to take, at the (resampled) rate: [start, end) in steps of `step`; end = -1 means to

@@ -259,6 +259,9 @@ TEST(LoadMotionClip, BadOptionsAndFiles) {
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(s.message().find("motion.fps = -25"), std::string::npos) << s.message();
 
+  o = Options(kWalk, 1e6);
+  EXPECT_EQ(LoadMotionClip(o, Table1Body()).status().code(), StatusCode::kInvalidArgument);
+
   o = Options(kWalk);
   o.step = 0;
   EXPECT_EQ(LoadMotionClip(o, Table1Body()).status().code(), StatusCode::kInvalidArgument);
