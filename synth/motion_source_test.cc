@@ -45,7 +45,12 @@ TEST(LoadMotionClip, CmuWalkAt25FpsKeepsSegmentLengthsAndAlternatesLegs) {
   walk = glm::normalize(walk);
 
   int swaps = 0, last_sign = 0;
+  double mean_facing = 0.0;
   for (const SkeletonPose& pose : clip->poses) {
+    // The performer faces where they walk (left x up = front, core/pose.h): a left/right mix-up
+    // in the map or the torso_left construction would make this negative.
+    mean_facing += glm::dot(glm::cross(pose.torso_left, pose.direction[Index(Segment::kTorso)]), walk) /
+                   static_cast<double>(clip->poses.size());
     const auto j = ForwardKinematics(pose, body);
     for (int s = 0; s < kNumSegments; ++s) {
       const Segment seg = SegmentAt(s);
@@ -65,6 +70,7 @@ TEST(LoadMotionClip, CmuWalkAt25FpsKeepsSegmentLengthsAndAlternatesLegs) {
     last_sign = sign;
   }
   EXPECT_GE(swaps, 4) << "the legs should alternate in a walk";
+  EXPECT_GT(mean_facing, 0.5);
   // Pelvis height: roughly the model's leg length above the ankles.
   const auto j0 = ForwardKinematics(clip->poses[clip->poses.size() / 2], body);
   const double pelvis_above_ankles =
