@@ -1,2 +1,100 @@
-// placeholder: filled by its owner
+// BM_RenderFrame/640/480/<threads>: one 640x480 frame with the procedural background and
+// Lambert shading (no noise, no shadow), body-bounds culling on, at 1 and 2 threads.
+// BM_RenderFrameAllPixels: the same with culling off, so every pixel casts a primary ray through
+// Embree (the honest Mrays/s figure of the ray caster itself).
+// Counters: ms_per_frame, primary Mrays/s actually cast (Mrays_per_s), and pixels per second as
+// if every pixel had cast a ray (all_pixel_Mrays_per_s).
 #include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "synth/background_texture.h"
+#include "synth/camera_rig.h"
+#include "synth/render_frame.h"
+
+namespace silmocap {
+namespace {
+
+// A walking-like clip: one mid-stride pose translated 2 m along its facing direction, so the
+// camera fit matches a real clip's extent (the body covers a fraction of the frame).
+std::vector<SkeletonPose> BenchClip() {
+  SkeletonPose p;
+  auto set = [&](Segment s, glm::dvec3 d) { p.direction[Index(s)] = glm::normalize(d); };
+  set(Segment::kTorso, {0.0, 1.0, 0.05});
+  set(Segment::kHead, {0.0, 1.0, 0.05});
+  set(Segment::kLeftUpperArm, {0.1, -1.0, -0.3});
+  set(Segment::kLeftLowerArm, {0.05, -0.8, 0.2});
+  set(Segment::kRightUpperArm, {-0.1, -1.0, 0.3});
+  set(Segment::kRightLowerArm, {-0.05, -0.7, 0.5});
+  set(Segment::kLeftUpperLeg, {0.0, -0.9, 0.4});
+  set(Segment::kLeftLowerLeg, {0.0, -1.0, 0.1});
+  set(Segment::kRightUpperLeg, {0.0, -0.9, -0.3});
+  set(Segment::kRightLowerLeg, {0.0, -0.8, -0.5});
+  p.torso_left = glm::dvec3(1, 0, 0);
+  std::vector<SkeletonPose> clip;
+  for (int i = 0; i < 25; ++i) {
+    p.pelvis = glm::dvec3(0.0, 0.95, -1.0 + i * 2.0 / 24);
+    clip.push_back(p);
+  }
+  return clip;
+}
+
+void RunRender(benchmark::State& state, bool cull) {
+  CameraOptions co;
+  co.width_px = static_cast<int>(state.range(0));
+  co.height_px = static_cast<int>(state.range(1));
+  co.azimuth_deg = 90.0;
+  FrameRenderOptions fo;
+  fo.threads = static_cast<int>(state.range(2));
+  fo.cull_to_body_bounds = cull;
+  const BodyDimensions body = Table1Body();
+  const auto clip = BenchClip();
+  auto rig = MakeCameraRig(clip, body, co);
+  auto bg = MakeBackground("procedural", co.width_px, co.height_px, 1);
+  if (!rig.ok() || !bg.ok()) {
+    state.SkipWithError("setup failed");
+    return;
+  }
+  auto renderer = FrameRenderer::Create(*rig, body, *bg, fo);
+  if (!renderer.ok()) {
+    state.SkipWithError(renderer.status().message().c_str());
+    return;
+  }
+  RenderedFrame out;
+  int64_t rays = 0;
+  int i = 0;
+  for (auto _ : state) {
+    const Status s = (*renderer)->Render(clip[12 + i % 3], i, &out);
+    ++i;
+    benchmark::DoNotOptimize(out.image.pixels.data());
+    if (!s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return;
+    }
+    rays += out.primary_rays;
+  }
+  const double pixels = static_cast<double>(co.width_px) * co.height_px;
+  state.SetItemsProcessed(state.iterations());
+  state.counters["ms_per_frame"] =
+      benchmark::Counter(1e-3 * state.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["Mrays_per_s"] = benchmark::Counter(1e-6 * rays, benchmark::Counter::kIsRate);
+  state.counters["all_pixel_Mrays_per_s"] =
+      benchmark::Counter(1e-6 * pixels * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["body_box_fraction"] =
+      static_cast<double>(rays) / (pixels * std::max<int64_t>(1, state.iterations()));
+}
+
+void BM_RenderFrame(benchmark::State& state) { RunRender(state, true); }
+void BM_RenderFrameAllPixels(benchmark::State& state) { RunRender(state, false); }
+
+BENCHMARK(BM_RenderFrame)->Args({640, 480, 1})->Args({640, 480, 2})->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderFrameAllPixels)->Args({640, 480, 1})->Args({640, 480, 2})->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace silmocap

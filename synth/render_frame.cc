@@ -166,11 +166,24 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
   };
 
   const auto frame_u = static_cast<uint64_t>(frame);
+  const bool plain_background =
+      !opt.shadow && opt.noise_sigma == 0.0 && gain == 1.0;
   auto render_tile = [&](const tbb::blocked_range2d<int>& tile) {
     for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
       for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
         const size_t idx = static_cast<size_t>(y) * w + x;
         const bool may_hit = body_rect.Contains(x, y);
+        if (!may_hit && plain_background) {
+          // No ray can hit the body here and nothing else varies per ray: the background as is.
+          out->parts.pixels[idx] = 0;
+          out->mask.pixels[idx] = 0;
+          const uint8_t* b = bg.at(x, y);
+          uint8_t* p = out->image.at(x, y);
+          p[0] = b[0];
+          p[1] = b[1];
+          p[2] = b[2];
+          continue;
+        }
         glm::dvec3 o, d, raw_o;
         PrimaryRay(cam, centre, radius, x + 0.5, y + 0.5, &o, &d, &raw_o);
         SceneHit centre_hit;
@@ -205,7 +218,7 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
         }
         uint8_t* p = out->image.at(x, y);
         for (int c = 0; c < 3; ++c) {
-          p[c] = static_cast<uint8_t>(std::clamp(std::lround(colour[c]), 0L, 255L));
+          p[c] = static_cast<uint8_t>(std::clamp(colour[c], 0.0, 255.0) + 0.5);
         }
       }
     }

@@ -1,1 +1,159 @@
-// placeholder: filled by its owner
+// RenderClip / RenderOptions: the on-disk layout later stages rely on. Uses a hand-built clip so
+// it runs without the BVH loader.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/frame_records.h"
+#include "core/image_io.h"
+#include "synth/render_sequence.h"
+
+namespace silmocap {
+namespace {
+
+MotionClip HandClip(int frames) {
+  MotionClip clip;
+  clip.fps = 25.0;
+  clip.source_fps = 120.0;
+  clip.source_path = "hand-built";
+  clip.joint_map_used = "none";
+  clip.source_frames = frames;
+  for (int i = 0; i < frames; ++i) {
+    SkeletonPose p;
+    p.pelvis = glm::dvec3(0.0, 0.95, 0.3 * i);
+    for (auto& d : p.direction) d = glm::dvec3(0, -1, 0);
+    p.direction[Index(Segment::kTorso)] = glm::dvec3(0, 1, 0);
+    p.direction[Index(Segment::kHead)] = glm::dvec3(0, 1, 0);
+    const double swing = 0.4 * (i % 2 ? 1 : -1);
+    p.direction[Index(Segment::kLeftUpperLeg)] = glm::normalize(glm::dvec3(0, -1, swing));
+    p.direction[Index(Segment::kRightUpperLeg)] = glm::normalize(glm::dvec3(0, -1, -swing));
+    p.torso_left = glm::dvec3(1, 0, 0);
+    clip.poses.push_back(p);
+    clip.source_time_s.push_back(i / 25.0);
+  }
+  return clip;
+}
+
+std::string OutDir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / "silmocap_render_test" / name;
+  std::filesystem::remove_all(d);
+  return d.string();
+}
+
+RenderOptions SmallOptions() {
+  RenderOptions o;
+  o.camera.width_px = 160;
+  o.camera.height_px = 120;
+  o.noise_sigma = 3.0;
+  o.shadow = true;
+  o.seed = 11;
+  return o;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(RenderClip, WritesTheDocumentedLayout) {
+  const std::string dir = OutDir("layout");
+  int calls = 0;
+  auto s = RenderClip(HandClip(3), SmallOptions(), dir, [&](int done, int total) {
+    ++calls;
+    EXPECT_EQ(total, 3);
+    EXPECT_EQ(done, calls);
+  });
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_EQ(s->frames, 3);
+  EXPECT_EQ(calls, 3);
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = fmt::format("{:06d}.png", i);
+    auto img = ReadImageRgb(dir + "/frames/" + name);
+    ASSERT_TRUE(img.ok()) << img.status().message();
+    EXPECT_EQ(img->width, 160);
+    auto mask = ReadImageGray(dir + "/masks/" + name);
+    ASSERT_TRUE(mask.ok());
+    int on = 0;
+    for (uint8_t v : mask->pixels) {
+      ASSERT_TRUE(v == 0 || v == 255);
+      on += v == 255;
+    }
+    EXPECT_GT(on, 100);
+    auto parts = ReadImageGray(dir + "/parts/" + name);
+    ASSERT_TRUE(parts.ok());
+    for (size_t k = 0; k < parts->pixels.size(); ++k) {
+      ASSERT_LE(parts->pixels[k], kNumSegments);
+      ASSERT_EQ(parts->pixels[k] > 0, mask->pixels[k] == 255);
+    }
+  }
+  auto truth = ReadTruthFile(dir + "/truth.jsonl");
+  ASSERT_TRUE(truth.ok()) << truth.status().message();
+  ASSERT_EQ(truth->size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ((*truth)[i].frame, i);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/truth.jsonl.tmp"));
+  const auto seq = nlohmann::json::parse(Slurp(dir + "/sequence.json"));
+  EXPECT_EQ(seq["frames"], 3);
+  EXPECT_EQ(seq["camera"]["type"], "orthographic");
+  EXPECT_TRUE(seq["camera"].contains("scale_px_per_m"));
+  EXPECT_EQ(seq["camera"]["camera_from_world"]["rotation"].size(), 3u);
+  EXPECT_EQ(seq["body"]["segments"].size(), static_cast<size_t>(kNumSegments));
+  EXPECT_EQ(seq["source"]["frame_times_s"].size(), 3u);
+  EXPECT_EQ(seq["seed"], 11);
+}
+
+TEST(RenderClip, SameSeedGivesByteIdenticalFilesAndThreadsDoNotMatter) {
+  const std::string a = OutDir("seed_a");
+  const std::string b = OutDir("seed_b");
+  const std::string c = OutDir("seed_c");
+  RenderOptions o = SmallOptions();
+  o.threads = 1;
+  ASSERT_TRUE(RenderClip(HandClip(2), o, a).ok());
+  o.threads = 2;
+  ASSERT_TRUE(RenderClip(HandClip(2), o, b).ok());
+  o.seed = 12;
+  ASSERT_TRUE(RenderClip(HandClip(2), o, c).ok());
+  for (const char* f : {"frames/000000.png", "frames/000001.png", "masks/000001.png",
+                        "parts/000001.png", "truth.jsonl", "sequence.json"}) {
+    EXPECT_EQ(Slurp(a + "/" + f), Slurp(b + "/" + f)) << f;
+  }
+  EXPECT_NE(Slurp(a + "/frames/000001.png"), Slurp(c + "/frames/000001.png"));
+  EXPECT_EQ(Slurp(a + "/masks/000001.png"), Slurp(c + "/masks/000001.png"));
+}
+
+TEST(RenderOptions, BadValuesNameTheField) {
+  auto expect_field = [](const RenderOptions& o, const std::string& field) {
+    const Status s = o.Validate();
+    ASSERT_FALSE(s.ok()) << field;
+    EXPECT_NE(s.message().find(field), std::string::npos) << s.message();
+  };
+  RenderOptions o;
+  o.body_perturb = 0.5;
+  expect_field(o, "body.perturb");
+  o = {};
+  o.noise_sigma = -0.1;
+  expect_field(o, "render.noise_sigma");
+  o = {};
+  o.camera.height_px = 0;
+  expect_field(o, "camera.height_px");
+  o = {};
+  o.torso_depth_ratio = 0.0;
+  expect_field(o, "render.torso_depth_ratio");
+  EXPECT_TRUE(RenderOptions().Validate().ok());
+}
+
+TEST(RenderClip, MissingBackgroundFileFailsBeforeWritingAnything) {
+  const std::string dir = OutDir("nobg");
+  RenderOptions o = SmallOptions();
+  o.background = "data/backgrounds/missing.jpg";
+  auto s = RenderClip(HandClip(1), o, dir);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.status().message().find("missing.jpg"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/truth.jsonl"));
+}
+
+}  // namespace
+}  // namespace silmocap
