@@ -340,6 +340,14 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
   seg_[Index(Segment::kRightLowerLeg)].occluded = merged;
 
   // Upper legs by Algorithm 1 with the lower leg attached at its contour angle (Fig. 3(b)(c)).
+  // Interpretation: the paper does not say what the other leg is while one is searched. Left out,
+  // the two legs are interchangeable when they touch (the left leg may swing over to cover the
+  // right one); so the right leg is drawn provisionally, straight at the middle of the hip
+  // limits, while the left one is searched, and the fitted left leg stays while the right one
+  // is searched.
+  seg_[Index(Segment::kRightUpperLeg)].angle_deg = 0.5 * (o_.limits.hip_min_deg + o_.limits.hip_max_deg);
+  Freeze({Segment::kRightUpperLeg, Segment::kRightLowerLeg});
+  frozen_[Index(Segment::kRightUpperLeg)] = frozen_[Index(Segment::kRightLowerLeg)] = false;
   SearchSegmentAngle(Segment::kLeftUpperLeg, {Segment::kLeftUpperLeg, Segment::kLeftLowerLeg},
                      o_.limits.hip_min_deg, o_.limits.hip_max_deg);
   Freeze({Segment::kLeftUpperLeg, Segment::kLeftLowerLeg});
