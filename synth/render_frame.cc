@@ -72,20 +72,49 @@ PixelRect ProjectedRect(const Camera& cam, const glm::dvec3& lo, const glm::dvec
   return r;
 }
 
-// Primary ray with its origin advanced to just before the body's bounding sphere: Embree rays are
-// float, and the orthographic camera's rays start 1000 m away, where a float ulp is 60 um.
-// The result is rounded to float, exactly what Embree sees, so the part-alone coverage test
-// (analytic, same ray) reproduces Embree's hits bit for bit.
-void PrimaryRay(const Camera& cam, const glm::dvec3& centre, double radius, double px, double py,
-                glm::dvec3* origin, glm::dvec3* dir, glm::dvec3* raw_origin) {
-  cam.Ray(px, py, raw_origin, dir);
-  const double advance = std::max(0.0, glm::dot(centre - *raw_origin, *dir) - radius - 1e-3);
-  *origin = *raw_origin + advance * *dir;
-  for (int k = 0; k < 3; ++k) {
-    (*origin)[k] = static_cast<double>(static_cast<float>((*origin)[k]));
-    (*dir)[k] = static_cast<double>(static_cast<float>((*dir)[k]));
+// Primary rays with the origin advanced to just before the body's bounding sphere: Embree rays
+// are float, and the orthographic camera's rays start 1000 m away, where a float ulp is 60 um.
+// Rays are rounded to float, exactly what Embree sees, so the part-alone coverage test
+// (analytic, same ray) reproduces Embree's hits bit for bit. The orthographic case, the hot
+// path, is inlined; perspective goes through Camera::Ray.
+class RayGenerator {
+ public:
+  RayGenerator(const Camera& cam, const glm::dvec3& centre, double radius)
+      : cam_(cam), centre_(centre), radius_(radius) {
+    ortho_ = cam.type == CameraType::kOrthographic;
+    // Orthographic rays all run along -z, so the advanced origin has the same z for every ray.
+    ortho_z_ = std::min(1000.0, centre.z + radius + 1e-3);
+    inv_scale_ = 1.0 / cam.scale_px_per_m;
   }
-}
+  // raw_origin: the unadvanced origin (for the shadow receivers behind or below the body).
+  void Ray(double px, double py, glm::dvec3* origin, glm::dvec3* dir,
+           glm::dvec3* raw_origin) const {
+    if (ortho_) {
+      const double x = (px - cam_.principal_px.x) * inv_scale_;
+      const double y = (cam_.principal_px.y - py) * inv_scale_;
+      *origin = glm::dvec3(static_cast<float>(x), static_cast<float>(y),
+                           static_cast<float>(ortho_z_));
+      *dir = glm::dvec3(0.0, 0.0, -1.0);
+      *raw_origin = *origin;
+      return;
+    }
+    cam_.Ray(px, py, raw_origin, dir);
+    const double advance = std::max(0.0, glm::dot(centre_ - *raw_origin, *dir) - radius_ - 1e-3);
+    *origin = *raw_origin + advance * *dir;
+    for (int k = 0; k < 3; ++k) {
+      (*origin)[k] = static_cast<double>(static_cast<float>((*origin)[k]));
+      (*dir)[k] = static_cast<double>(static_cast<float>((*dir)[k]));
+    }
+  }
+
+ private:
+  const Camera& cam_;
+  glm::dvec3 centre_;
+  double radius_;
+  bool ortho_ = true;
+  double ortho_z_ = 0.0;
+  double inv_scale_ = 1.0;
+};
 
 }  // namespace
 
@@ -144,6 +173,7 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
   if (out->parts.width != w || out->parts.height != h) out->parts = ImageGray8(w, h);
 
   const EmbreeScene& scene = *impl_->scene;
+  const RayGenerator rays(cam, centre, radius);
   const ImageRgb8& bg = impl_->background;
   const glm::dvec3 to_light = LightDirectionCamera();
   const double gain = FlickerGain(opt.seed, frame, opt.flicker);
@@ -185,7 +215,7 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
           continue;
         }
         glm::dvec3 o, d, raw_o;
-        PrimaryRay(cam, centre, radius, x + 0.5, y + 0.5, &o, &d, &raw_o);
+        rays.Ray(x + 0.5, y + 0.5, &o, &d, &raw_o);
         SceneHit centre_hit;
         if (may_hit) centre_hit = scene.Intersect(o, d);
         out->parts.pixels[idx] = static_cast<uint8_t>(centre_hit.segment + 1);
@@ -199,7 +229,7 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
           for (int j = 0; j < n; ++j) {
             for (int i = 0; i < n; ++i) {
               glm::dvec3 so, sd, sraw;
-              PrimaryRay(cam, centre, radius, x + (i + 0.5) / n, y + (j + 0.5) / n, &so, &sd,
+              rays.Ray(x + (i + 0.5) / n, y + (j + 0.5) / n, &so, &sd,
                          &sraw);
               SceneHit sh;
               if (may_hit) sh = scene.Intersect(so, sd);
@@ -234,7 +264,7 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
       for (int y = r.y0; y < r.y1; ++y) {
         for (int x = r.x0; x < r.x1; ++x) {
           glm::dvec3 o, d, raw_o, nrm;
-          PrimaryRay(cam, centre, radius, x + 0.5, y + 0.5, &o, &d, &raw_o);
+          rays.Ray(x + 0.5, y + 0.5, &o, &d, &raw_o);
           double t;
           if (IntersectCylinder(shapes[s], o, d, 0.0, 1e30, &t, &nrm)) ++count;
         }
