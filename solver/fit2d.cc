@@ -342,10 +342,29 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
   // Upper legs by Algorithm 1 with the lower leg attached at its contour angle (Fig. 3(b)(c)).
   // Interpretation: the paper does not say what the other leg is while one is searched. Left out,
   // the two legs are interchangeable when they touch (the left leg may swing over to cover the
-  // right one); so the right leg is drawn provisionally, straight at the middle of the hip
-  // limits, while the left one is searched, and the fitted left leg stays while the right one
-  // is searched.
-  seg_[Index(Segment::kRightUpperLeg)].angle_deg = 0.5 * (o_.limits.hip_min_deg + o_.limits.hip_max_deg);
+  // right one); so the right leg is drawn provisionally while the left one is searched, and the
+  // fitted left leg stays while the right one is searched.
+  // The provisional angle points from the right hip to where the right leg's lower-leg curve
+  // meets the model knee row (the curve's line extended), clamped to the hip limits; when the
+  // legs cross that is the curve on the image's left.
+  {
+    const ContourCurve& own = crossed ? scan.left_curve : scan.right_curve;
+    const double knee_row = top_y_ + h_ * 123.0 / 175.0;
+    double provisional = 0.5 * (o_.limits.hip_min_deg + o_.limits.hip_max_deg);
+    if (!own.empty()) {
+      glm::dvec2 c(0.0);
+      for (const ScanRun& r : own) c += glm::dvec2(0.5 * (r.x_begin + r.x_end + 1.0), r.y + 0.5);
+      c /= static_cast<double>(own.size());
+      const glm::dvec2 d = Dir(right);
+      if (std::fabs(d.y) > 0.2) {
+        const glm::dvec2 knee = c - d * ((c.y - knee_row) / d.y);
+        const glm::dvec2 v = knee - Compose().joints_px[Index(Joint::kRightHip)];
+        const double a = std::fmod(std::atan2(-v.y, v.x) / kDegToRad + 360.0, 360.0);
+        provisional = std::clamp(a, o_.limits.hip_min_deg, o_.limits.hip_max_deg);
+      }
+    }
+    seg_[Index(Segment::kRightUpperLeg)].angle_deg = provisional;
+  }
   Freeze({Segment::kRightUpperLeg, Segment::kRightLowerLeg});
   frozen_[Index(Segment::kRightUpperLeg)] = frozen_[Index(Segment::kRightLowerLeg)] = false;
   SearchSegmentAngle(Segment::kLeftUpperLeg, {Segment::kLeftUpperLeg, Segment::kLeftLowerLeg},

@@ -1,5 +1,6 @@
 #include "solver/fit2d.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -55,6 +56,67 @@ TEST(FitPose2d, RecoversJointsOfDrawnModelPose) {
   }
   EXPECT_GT(fit->score, 0.85);
   EXPECT_FALSE(summary.legs_crossed);
+}
+
+double MaxJointError(const Pose2d& a, const Pose2d& b) {
+  double m = 0.0;
+  for (int j = 0; j < kNumJoints; ++j) m = std::max(m, glm::length(a.joints_px[j] - b.joints_px[j]));
+  return m;
+}
+
+TEST(FitPose2d, PaperPipelineAloneRecoversDrawnPose) {
+  const Drawn d = DrawKnownPose(ArmsOutLegsApart());
+  Fit2dOptions paper;
+  paper.refine_passes = 0;
+  const StatusOr<Pose2d> fit = FitPose2d(d.mask, paper);
+  ASSERT_TRUE(fit.ok());
+  EXPECT_LT(MaxJointError(*fit, d.truth), 0.04 * fit->height_px);
+  // The torso and head found by Algorithm 1 (waist/neck limits), the limbs by contour analysis.
+  EXPECT_NEAR(fit->segments[Index(Segment::kTorso)].angle_deg, 90.0, 2.0);
+  EXPECT_NEAR(fit->segments[Index(Segment::kLeftUpperArm)].angle_deg, 225.0, 3.0);
+  EXPECT_NEAR(fit->segments[Index(Segment::kRightUpperArm)].angle_deg, 320.0, 3.0);
+  EXPECT_NEAR(fit->segments[Index(Segment::kLeftLowerLeg)].angle_deg, 255.0, 3.0);
+  EXPECT_NEAR(fit->segments[Index(Segment::kRightLowerLeg)].angle_deg, 285.0, 3.0);
+  EXPECT_NEAR(fit->segments[Index(Segment::kLeftUpperLeg)].angle_deg, 260.0, 3.0);
+  EXPECT_NEAR(fit->segments[Index(Segment::kRightUpperLeg)].angle_deg, 280.0, 3.0);
+}
+
+TEST(FitPose2d, TouchingLegsKeepTheirSides) {
+  std::array<double, kNumSegments> a = ArmsOutLegsApart();
+  a[Index(Segment::kLeftUpperLeg)] = 266.0;
+  a[Index(Segment::kLeftLowerLeg)] = 268.0;
+  a[Index(Segment::kRightUpperLeg)] = 274.0;
+  a[Index(Segment::kRightLowerLeg)] = 272.0;
+  const Drawn d = DrawKnownPose(a);
+  const StatusOr<Pose2d> fit = FitPose2d(d.mask, Fit2dOptions{});
+  ASSERT_TRUE(fit.ok());
+  EXPECT_LT(MaxJointError(*fit, d.truth), 0.04 * fit->height_px);
+}
+
+TEST(FitPose2d, CrossedLegsAreDetectedAndSwapped) {
+  // The leg from the image-left hip ends on the right (Fig. 3(c)): the knees overlap.
+  std::array<double, kNumSegments> a = ArmsOutLegsApart();
+  a[Index(Segment::kLeftUpperLeg)] = 285.0;
+  a[Index(Segment::kLeftLowerLeg)] = 280.0;
+  a[Index(Segment::kRightUpperLeg)] = 255.0;
+  a[Index(Segment::kRightLowerLeg)] = 260.0;
+  const Drawn d = DrawKnownPose(a);
+  Fit2dSummary summary;
+  const StatusOr<Pose2d> fit = FitPose2d(d.mask, Fit2dOptions{}, &summary);
+  ASSERT_TRUE(fit.ok());
+  EXPECT_TRUE(summary.legs_crossed);
+  EXPECT_NEAR(fit->segments[Index(Segment::kLeftLowerLeg)].angle_deg, 280.0, 3.0);
+  EXPECT_NEAR(fit->segments[Index(Segment::kRightLowerLeg)].angle_deg, 260.0, 3.0);
+  EXPECT_LT(MaxJointError(*fit, d.truth), 0.04 * fit->height_px);
+}
+
+TEST(FitPose2d, MapsBackToImageCoordinatesAtAnyScale) {
+  // The same pose drawn at two sizes: the normalised fit is the same up to the scale.
+  const Drawn small = DrawKnownPose(ArmsOutLegsApart(), 150.0, 300, 300);
+  const StatusOr<Pose2d> fit = FitPose2d(small.mask, Fit2dOptions{});
+  ASSERT_TRUE(fit.ok());
+  EXPECT_NEAR(fit->height_px, 150.0, 4.0);
+  EXPECT_LT(MaxJointError(*fit, small.truth), 0.04 * fit->height_px);
 }
 
 TEST(FitPose2d, BitPackedAndPlainGiveIdenticalFits) {
