@@ -54,14 +54,47 @@ double SimilarityFromCounts(const OverlapCounts& c) {
   return std::exp(-p - n) * (1.0 - p);
 }
 
-OverlapCounts CountRow(const uint64_t* s, const uint64_t* m, int words) {
+namespace {
+
+template <typename Popcount>
+inline OverlapCounts CountRowWith(const uint64_t* s, const uint64_t* m, int words, Popcount pc) {
   OverlapCounts c;
   for (int w = 0; w < words; ++w) {
-    c.silhouette_only += std::popcount(s[w] & ~m[w]);
-    c.model_only += std::popcount(m[w] & ~s[w]);
-    c.both += std::popcount(s[w] & m[w]);
+    c.silhouette_only += pc(s[w] & ~m[w]);
+    c.model_only += pc(m[w] & ~s[w]);
+    c.both += pc(s[w] & m[w]);
   }
   return c;
+}
+
+OverlapCounts CountRowGeneric(const uint64_t* s, const uint64_t* m, int words) {
+  return CountRowWith(s, m, words, [](uint64_t v) { return std::popcount(v); });
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// The build targets baseline x86-64, where std::popcount is a library call (a third of the fit's
+// time); this copy uses the POPCNT instruction and is chosen at run time when the CPU has it.
+__attribute__((target("popcnt"))) OverlapCounts CountRowPopcnt(const uint64_t* s,
+                                                               const uint64_t* m, int words) {
+  return CountRowWith(s, m, words, [](uint64_t v) { return __builtin_popcountll(v); });
+}
+bool HasPopcnt() {
+  // __builtin_cpu_init first: this may run before libgcc's own constructor has.
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("popcnt") != 0;
+  }();
+  return has;
+}
+#endif
+
+}  // namespace
+
+OverlapCounts CountRow(const uint64_t* s, const uint64_t* m, int words) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (HasPopcnt()) return CountRowPopcnt(s, m, words);
+#endif
+  return CountRowGeneric(s, m, words);
 }
 
 OverlapCounts CountOverlap(const BitMask& silhouette, const BitMask& model, int y0, int y1) {
