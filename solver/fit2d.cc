@@ -613,6 +613,14 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
   const double box_h = box.y1 - box.y0 + 1.0;
   const double box_w = box.x1 - box.x0 + 1.0;
   const double k = h_n / box_h;  // normalised pixels per image pixel
+  // The method assumes an upright performer (Sec. 3.3); a silhouette many times wider than tall
+  // is not one, and would make the normalised canvas huge.
+  if (box_w > 8.0 * box_h) {
+    return FailedPrecondition(
+        "fit2d: silhouette bounding box {}x{} px is more than 8 times wider than tall: not an "
+        "upright performer",
+        box.x1 - box.x0 + 1, box.y1 - box.y0 + 1);
+  }
   const int pad = static_cast<int>(std::ceil(0.25 * h_n));
   const int w_n = static_cast<int>(std::ceil(box_w * k)) + 2 * pad;
   BitMask sil(w_n, h_n + 2 * pad);

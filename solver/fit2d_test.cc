@@ -140,6 +140,33 @@ TEST(FitPose2d, EmptyMaskIsNoPerformerError) {
   EXPECT_NE(fit.status().message().find("no performer"), std::string::npos);
 }
 
+TEST(FitPose2d, ArmsHiddenInTheTorsoAreFlaggedOccluded) {
+  // Arms hanging straight down lie inside the torso's outline: no arm contour.
+  std::array<double, kNumSegments> a = ArmsOutLegsApart();
+  for (Segment s : {Segment::kLeftUpperArm, Segment::kLeftLowerArm, Segment::kRightUpperArm,
+                    Segment::kRightLowerArm}) {
+    a[Index(s)] = 270.0;
+  }
+  const Drawn d = DrawKnownPose(a);
+  const StatusOr<Pose2d> fit = FitPose2d(d.mask, Fit2dOptions{});
+  ASSERT_TRUE(fit.ok());
+  EXPECT_TRUE(fit->segments[Index(Segment::kLeftUpperArm)].occluded);
+  EXPECT_TRUE(fit->segments[Index(Segment::kRightLowerArm)].occluded);
+  EXPECT_FALSE(fit->segments[Index(Segment::kLeftUpperLeg)].occluded);
+  EXPECT_FALSE(fit->segments[Index(Segment::kLeftLowerLeg)].occluded);
+  EXPECT_FALSE(fit->segments[Index(Segment::kTorso)].occluded);
+  // Laid along the torso, they still land near the truth.
+  EXPECT_LT(MaxJointError(*fit, d.truth), 0.04 * fit->height_px);
+}
+
+TEST(FitPose2d, FlatWideBlobIsRejected) {
+  ImageGray8 m(300, 20);
+  for (int x = 5; x < 295; ++x) m.at(x, 10) = 255;
+  const StatusOr<Pose2d> fit = FitPose2d(m, Fit2dOptions{});
+  ASSERT_FALSE(fit.ok());
+  EXPECT_NE(fit.status().message().find("290x1"), std::string::npos) << fit.status().message();
+}
+
 TEST(FitPose2d, ZeroSizeMaskIsAnError) {
   EXPECT_FALSE(FitPose2d(ImageGray8(), Fit2dOptions{}).ok());
 }
