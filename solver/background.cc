@@ -542,4 +542,38 @@ StatusOr<int> LearnBackground(FrameSource& source,
   return learned;
 }
 
+StatusOr<int> LearnBackground(FrameSource& source,
+                              const BackgroundOptions& options,
+                              BackgroundModel* model) {
+  SILMOCAP_RETURN_IF_ERROR(options.Validate());
+  if (!options.warmup_spread) {
+    return LearnBackground(source, options.warmup_frames, model);
+  }
+  SILMOCAP_ASSIGN_OR_RETURN(const int total, CountFrames(source));
+  if (total == 0) {
+    return FailedPrecondition("{}: no frames to learn the background from",
+                              source.description());
+  }
+  const int wanted = std::min(total, options.warmup_frames);
+  ImageRgb8 frame;
+  int learned = 0;
+  for (int index = 0; learned < wanted; ++index) {
+    SILMOCAP_ASSIGN_OR_RETURN(bool more, source.Next(&frame));
+    if (!more) break;  // shorter on the second reading: learn what there is
+    // Frame `learned` of the warm-up is source frame
+    // round(learned * (total - 1) / (wanted - 1)): first and last included.
+    const int target =
+        wanted == 1
+            ? 0
+            : static_cast<int>(std::lround(static_cast<double>(learned) *
+                                           (total - 1) / (wanted - 1)));
+    if (index != target) continue;
+    SILMOCAP_RETURN_IF_ERROR(model->Learn(frame).WithContext(
+        fmt::format("{}, frame {}", source.description(), index)));
+    ++learned;
+  }
+  SILMOCAP_RETURN_IF_ERROR(source.Rewind());
+  return learned;
+}
+
 }  // namespace silmocap

@@ -42,6 +42,12 @@ struct BackgroundOptions {
   // warm-up), at the price of absorbing a performer who stands still for
   // about 1 / rate frames.
   double stale_foreground_rate = 0.0;
+  // Warm-up frames spread evenly over the whole source instead of its first
+  // `warmup_frames` (LearnBackground with options). A performer who moves
+  // slowly covers the same pixels through the first second; over the whole
+  // clip each pixel is uncovered more often (measured on a rendered CMU walk,
+  // 90 frames: silhouette IoU 0.48 with the first 30 frames, see the report).
+  bool warmup_spread = false;
   // Collins/median: a foreground pixel that is darker than the background by a
   // factor in [shadow_min_brightness, shadow_max_brightness] (0 < min <= max <
   // 1) and whose chromaticity (r, g, b) / (r + g + b) differs by at most
@@ -86,6 +92,13 @@ class BackgroundModel {
 // an error.
 StatusOr<int> LearnBackground(FrameSource& source,
                               int warmup_frames,
+                              BackgroundModel* model);
+
+// As above with options.warmup_frames; with options.warmup_spread the frames
+// are instead taken evenly over the whole source (counted by reading it once
+// first; memory is still O(warm-up)).
+StatusOr<int> LearnBackground(FrameSource& source,
+                              const BackgroundOptions& options,
                               BackgroundModel* model);
 
 }  // namespace silmocap

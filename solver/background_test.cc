@@ -359,6 +359,32 @@ TEST(BackgroundModel, LearnBackgroundStopsAtShortSourceAndRewinds) {
   EXPECT_FALSE(none.ok());
 }
 
+TEST(BackgroundModel, LearnBackgroundSpreadTakesFramesOverWholeSource) {
+  // Frame i is a solid image of level 10 * i, so the learned frames show in
+  // the median: spread over 0..20 with 3 frames -> frames 0, 10, 20.
+  std::vector<ImageRgb8> frames;
+  for (int i = 0; i < 21; ++i) {
+    ImageRgb8 f(4, 4);
+    for (auto& p : f.pixels) p = static_cast<uint8_t>(10 * i);
+    frames.push_back(f);
+  }
+  BackgroundOptions options;
+  options.method = BackgroundMethod::kMedian;
+  options.warmup_frames = 3;
+  for (bool spread : {false, true}) {
+    options.warmup_spread = spread;
+    VectorSource source(frames);
+    auto model = MakeModel(options);
+    ASSERT_NE(model, nullptr);
+    auto learned = LearnBackground(source, options, model.get());
+    ASSERT_TRUE(learned.ok()) << learned.status().message();
+    EXPECT_EQ(*learned, 3);
+    EXPECT_EQ(source.position(), 0);
+    // Median of {0, 10, 20} = 10 (first frames) or of {0, 100, 200} = 100.
+    EXPECT_EQ(model->Background().pixels[0], spread ? 100 : 10);
+  }
+}
+
 TEST(BackgroundModel, RejectsMisuseAndMismatchedFrames) {
   auto model = MakeModel(BackgroundOptions{});
   ASSERT_NE(model, nullptr);
