@@ -65,13 +65,30 @@ class Scorer {
     SetStatic({});
   }
 
+  // Algorithm 1/6 take "the fragment of the human silhouette that contains the body segments to
+  // be searched": restricts the silhouette to the union of `region` (empty = whole silhouette).
+  // Re-establishes the static counts.
+  void SetFragment(const std::vector<ModelRect>& region) {
+    if (region.empty()) {
+      active_ = &sil_;
+    } else {
+      BitMask roi(sil_.width, sil_.height);
+      for (const ModelRect& r : region) DrawRect(r, &roi);
+      fragment_ = sil_;
+      for (size_t i = 0; i < fragment_.words.size(); ++i) fragment_.words[i] &= roi.words[i];
+      active_ = &fragment_;
+    }
+    if (!bitpacked_) sil8_ = UnpackMask(*active_);
+    SetStatic(static_rects_);
+  }
+
   void SetStatic(const std::vector<ModelRect>& rects) {
     static_rects_ = rects;
     static_model_.Clear();
     for (const ModelRect& r : rects) DrawRect(r, &static_model_);
     total_ = OverlapCounts{};
     for (int y = 0; y < sil_.height; ++y) {
-      row_counts_[y] = CountRow(sil_.row(y), static_model_.row(y), sil_.words_per_row);
+      row_counts_[y] = CountRow(active_->row(y), static_model_.row(y), sil_.words_per_row);
       total_ += row_counts_[y];
     }
   }
@@ -96,7 +113,7 @@ class Scorer {
       std::copy(static_model_.row(y), static_model_.row(y) + words, row_buf_.begin());
       for (const PreparedRect& r : prepared_) DrawRectRow(r, y, sil_.width, row_buf_.data());
       c -= row_counts_[y];
-      c += CountRow(sil_.row(y), row_buf_.data(), words);
+      c += CountRow(active_->row(y), row_buf_.data(), words);
     }
     return SimilarityFromCounts(c);
   }
@@ -113,6 +130,8 @@ class Scorer {
   }
 
   const BitMask& sil_;
+  BitMask fragment_;
+  const BitMask* active_ = &sil_;
   bool bitpacked_;
   BitMask static_model_;
   std::vector<OverlapCounts> row_counts_;
@@ -462,13 +481,19 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
   // Horizontal foreshortening (Sec. 3.4): Algorithm 6 on the torso width. Interpretation: the
   // paper names the measure but not its algorithm; we run Algorithm 6 with the ratio scaling the
   // drawn width instead of the length, minimumStepRatio = 1 / width.
+  // The fragment: the silhouette inside the full-width torso (otherwise, with arms and legs still
+  // unmodelled, p is near 1 and covering any stray arm pixel outweighs the model pixels added:
+  // the width always came out 1).
   {
+    width_ratio_ = 1.0;
+    scorer_.SetFragment(Rects(Compose(), {Segment::kTorso}));
     auto score = [&](double r) {
       width_ratio_ = r;
       return scorer_.Score(Rects(Compose(), {Segment::kTorso, Segment::kHead}));
     };
     const double width_px = body_.diameter(Segment::kTorso) * s_;
     width_ratio_ = SearchRatio(RatioOpts(width_px), score).best_value;
+    scorer_.SetFragment({});
   }
   // Head angle (Algorithm 1, neck limits) and foreshortening, the torso static.
   Freeze({Segment::kTorso});
