@@ -157,3 +157,32 @@ TEST(RenderClip, MissingBackgroundFileFailsBeforeWritingAnything) {
 
 }  // namespace
 }  // namespace silmocap
+
+namespace silmocap {
+namespace {
+
+TEST(RenderSequence, RendersShippedWalkAndRejectsFramesOutsideTheClip) {
+  const std::string dir = OutDir("walk");
+  RenderOptions o = SmallOptions();
+  o.motion.path = "data/mocap/131_01.bvh";
+  o.motion.fps = 25.0;
+  o.motion.start = 0;
+  o.motion.end = 20;
+  o.motion.step = 10;
+  auto s = RenderSequence(o, dir);
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_EQ(s->frames, 2);
+  auto truth = ReadTruthFile(dir + "/truth.jsonl");
+  ASSERT_TRUE(truth.ok()) << truth.status().message();
+  ASSERT_EQ(truth->size(), 2u);
+  // Azimuth 90: the walker is seen in profile, facing image left.
+  EXPECT_EQ((*truth)[0].orientation, BodyOrientation::kLeft);
+  o.motion.start = 100000;
+  o.motion.end = 100001;
+  auto bad = RenderSequence(o, OutDir("walk_bad"));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.status().code(), StatusCode::kOutOfRange);
+}
+
+}  // namespace
+}  // namespace silmocap

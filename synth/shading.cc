@@ -26,7 +26,7 @@ std::array<uint8_t, 3> PartColor(Segment s) {
   return kColors[Index(s)];
 }
 
-glm::dvec3 LightDirectionCamera() { return glm::normalize(glm::dvec3(-0.35, 0.85, 0.4)); }
+glm::dvec3 LightDirectionCamera() { return glm::normalize(glm::dvec3(-0.35, 0.5, 0.8)); }
 
 glm::dvec3 ShadeLambert(Segment s, const glm::dvec3& normal_camera) {
   const auto c = PartColor(s);
