@@ -42,12 +42,14 @@ struct BackgroundOptions {
   // warm-up), at the price of absorbing a performer who stands still for
   // about 1 / rate frames.
   double stale_foreground_rate = 0.0;
-  // Warm-up frames spread evenly over the whole source instead of its first
-  // `warmup_frames` (LearnBackground with options). A performer who moves
-  // slowly covers the same pixels through the first second; over the whole
-  // clip each pixel is uncovered more often (measured on a rendered CMU walk,
-  // 90 frames: silhouette IoU 0.48 with the first 30 frames, see the report).
-  bool warmup_spread = false;
+  // Warm-up frames spread evenly over the whole source (true) instead of its
+  // first `warmup_frames` (false), in LearnBackground with options. A slow
+  // performer covers the same pixels through the first second, so those
+  // pixels' static samples are mostly the performer; over the whole clip each
+  // pixel is uncovered more often. Measured on a rendered CMU walk (131_01, 90
+  // frames, 640x480): mean silhouette IoU 0.48 with the first 30 frames, 0.985
+  // spread. Costs one extra decoding pass; memory stays O(warm-up).
+  bool warmup_spread = true;
   // Collins/median: a foreground pixel that is darker than the background by a
   // factor in [shadow_min_brightness, shadow_max_brightness] (0 < min <= max <
   // 1) and whose chromaticity (r, g, b) / (r + g + b) differs by at most

@@ -307,7 +307,7 @@ TEST(BackgroundModel, RealClipFindsMovingPeople) {
   BackgroundOptions options;
   auto model = MakeModel(options);
   ASSERT_NE(model, nullptr);
-  auto learned = LearnBackground(**source, options.warmup_frames, model.get());
+  auto learned = LearnBackground(**source, options, model.get());
   ASSERT_TRUE(learned.ok()) << learned.status().message();
   EXPECT_EQ(*learned, options.warmup_frames);
   EXPECT_EQ((*source)->position(), 0);
@@ -343,20 +343,22 @@ TEST(BackgroundModel, RealClipFindsMovingPeople) {
 
 TEST(BackgroundModel, LearnBackgroundStopsAtShortSourceAndRewinds) {
   const ImageRgb8 truth = MakeTexturedBackground(32, 24, 6);
-  VectorSource source(std::vector<ImageRgb8>(5, truth));
-  BackgroundOptions options;
-  auto model = MakeModel(options);
-  ASSERT_NE(model, nullptr);
-  auto learned = LearnBackground(source, options.warmup_frames, model.get());
-  ASSERT_TRUE(learned.ok()) << learned.status().message();
-  EXPECT_EQ(*learned, 5);
-  EXPECT_EQ(source.position(), 0);
-  EXPECT_EQ(model->Background().pixels, truth.pixels);
+  for (bool spread : {false, true}) {
+    BackgroundOptions options;
+    options.warmup_spread = spread;
+    VectorSource source(std::vector<ImageRgb8>(5, truth));
+    auto model = MakeModel(options);
+    ASSERT_NE(model, nullptr);
+    auto learned = LearnBackground(source, options, model.get());
+    ASSERT_TRUE(learned.ok()) << learned.status().message();
+    EXPECT_EQ(*learned, 5) << "spread " << spread;
+    EXPECT_EQ(source.position(), 0);
+    EXPECT_EQ(model->Background().pixels, truth.pixels);
 
-  VectorSource empty({});
-  auto none =
-      LearnBackground(empty, options.warmup_frames, MakeModel(options).get());
-  EXPECT_FALSE(none.ok());
+    VectorSource empty({});
+    auto none = LearnBackground(empty, options, MakeModel(options).get());
+    EXPECT_FALSE(none.ok());
+  }
 }
 
 TEST(BackgroundModel, LearnBackgroundSpreadTakesFramesOverWholeSource) {
