@@ -7,3 +7,6 @@ set_source_files_properties(build_info.cc PROPERTIES
   COMPILE_DEFINITIONS "SILMOCAP_YAML_CPP_VERSION=\"${yaml-cpp_VERSION}\""
   INCLUDE_DIRECTORIES "${OpenCV_INCLUDE_DIRS}")
 list(APPEND EXPERIMENTS_TESTS config_test.cc)
+# solver_keys: the solver.* key table (pipeline owner).
+list(APPEND EXPERIMENTS_SRCS solver_keys.cc)
+list(APPEND EXPERIMENTS_TESTS solver_keys_test.cc)

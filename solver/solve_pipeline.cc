@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include <fmt/format.h>
+#include <opencv2/videoio.hpp>
 
 #include "core/bvh_writer.h"
 #include "core/image_io.h"
@@ -176,6 +177,16 @@ StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& fr
     }
   }
   return out;
+}
+
+double VideoFrameRate(const std::string& path) {
+  try {
+    cv::VideoCapture cap(path);
+    const double fps = cap.isOpened() ? cap.get(cv::CAP_PROP_FPS) : 0.0;
+    return fps > 0.0 && fps < 1000.0 ? fps : 0.0;
+  } catch (const cv::Exception&) {
+    return 0.0;  // not a video OpenCV can open: the frame source reports the error
+  }
 }
 
 Status WriteSolveOutputs(FrameSource& source, const std::vector<Frame2d>& frames,

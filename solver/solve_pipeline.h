@@ -74,6 +74,10 @@ StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& fr
                                                   const UserInputs& inputs,
                                                   const SolverOptions& options);
 
+// Frame rate a video file declares (its container's value; used only as the BVH's rate, never to
+// count frames), or 0 when `path` is not a readable video or declares none.
+double VideoFrameRate(const std::string& path);
+
 // Writes poses.jsonl, motion.bvh, overlays/NNNNNN.png and contact_sheet.png into `out_dir`
 // (created). Overlays re-read `source` from the start, streaming. Files are written atomically.
 Status WriteSolveOutputs(FrameSource& source, const std::vector<Frame2d>& frames,
