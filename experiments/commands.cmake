@@ -10,3 +10,8 @@ list(APPEND EXPERIMENTS_TESTS config_test.cc)
 # solver_keys: the solver.* key table (pipeline owner).
 list(APPEND EXPERIMENTS_SRCS solver_keys.cc)
 list(APPEND EXPERIMENTS_TESTS solver_keys_test.cc)
+list(APPEND EXPERIMENTS_SRCS run_experiment.cc)
+list(APPEND EXPERIMENTS_SRCS taylor_baseline.cc)
+list(APPEND EXPERIMENTS_SRCS report.cc)
+list(APPEND EXPERIMENTS_SRCS gate.cc)
+list(APPEND EXPERIMENTS_SRCS sweep.cc)

@@ -12,10 +12,7 @@
 #include "core/camera.h"
 #include "core/frame_records.h"
 #include "experiments/build_info.h"
-#if __has_include("experiments/solver_keys.h")
 #include "experiments/solver_keys.h"
-#define SILMOCAP_HAVE_SOLVER_KEYS 1
-#endif
 
 namespace silmocap {
 namespace {
@@ -312,16 +309,6 @@ Status ApplyNode(ExperimentConfig* config, const YAML::Node& node, const std::st
   return Status::Ok();
 }
 
-#ifndef SILMOCAP_HAVE_SOLVER_KEYS
-// Transitional: until experiments/solver_keys.h lands, no solver key is accepted.
-Status SetSolverOption(SolverOptions*, const std::string& key, const std::string&) {
-  return InvalidArgument("solver.{}: unknown key", key);
-}
-std::vector<std::pair<std::string, std::string>> ListSolverOptions(const SolverOptions&) {
-  return {};
-}
-#endif
-
 // Solver keys (everything under solver.), as the solver's own key table reports them.
 std::vector<std::pair<std::string, std::string>> SolverValues(const SolverOptions& options) {
   std::vector<std::pair<std::string, std::string>> out;
@@ -381,9 +368,8 @@ std::string EmitNested(const std::vector<std::pair<std::string, std::string>>& v
 
 Status SetConfigValue(ExperimentConfig* config, const std::string& key, const std::string& value) {
   if (StartsWith(key, kSolverPrefix)) {
-    Status s = SetSolverOption(&config->solver, key.substr(std::string(kSolverPrefix).size()), value);
-    if (!s.ok()) return Status(s.code(), fmt::format("{} = {}: {}", key, value, s.message()));
-    return Status::Ok();
+    // The solver's key table names the key, the value and the constraint itself.
+    return SetSolverOption(&config->solver, key, value);
   }
   if (key == "paper.ours" || key == "paper.taylor") {
     int v = 0;

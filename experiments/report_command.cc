@@ -1,13 +1,32 @@
-// placeholder: filled by its owner
+// `silmocap report RUNS... --out FILE`.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+
 #include "experiments/commands.h"
+#include "experiments/report.h"
 
 namespace silmocap {
 
 void AddReportCommand(CLI::App& app, int* exit_code) {
-  auto* cmd = app.add_subcommand("report", "(not yet implemented)");
-  cmd->callback([exit_code]() { *exit_code = 2; });
+  auto* cmd = app.add_subcommand("report", "Accuracy table (Markdown) from run folders");
+  auto runs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>("results/ACCURACY.md");
+  cmd->add_option("runs", *runs, "run folders (made by `silmocap run`)")->required();
+  cmd->add_option("--out", *out, "output Markdown file")->capture_default_str();
+  cmd->callback([runs, out, exit_code]() {
+    std::string command = "build/silmocap report";
+    for (const std::string& r : *runs) command += " " + r;
+    command += " --out " + *out;
+    Status s = WriteAccuracyTable(*runs, command, *out);
+    if (!s.ok()) {
+      std::fprintf(stderr, "silmocap report: %s\n", s.message().c_str());
+      *exit_code = 1;
+      return;
+    }
+    std::printf("report: %zu runs -> %s\n", runs->size(), out->c_str());
+    *exit_code = 0;
+  });
 }
 
 }  // namespace silmocap

@@ -1,0 +1,43 @@
+// `silmocap report RUNS... --out results/ACCURACY.md` (issue 4 part 5) and the run-folder reader
+// shared by report, sweep aggregation and the gate: everything downstream of `run` reads only
+// run folders (summary.json), never in-process state, so runs made on other machines aggregate
+// the same way.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/status.h"
+
+namespace silmocap {
+
+// A run folder's summary.json, flattened: nested objects joined with "." (e.g.
+// "methods.ours.mpjae_deg.mean"), numbers and booleans as doubles, null as NaN; strings are
+// kept separately. Keys keep the file's order.
+struct RunSummary {
+  std::string dir;
+  std::string name;         // the config's name (the sequence)
+  std::string config_hash;
+  std::vector<std::pair<std::string, double>> values;
+  std::vector<std::pair<std::string, std::string>> strings;
+  // NaN when absent.
+  double Get(const std::string& key) const;
+  bool Has(const std::string& key) const;
+};
+
+// Errors: missing folder or summary.json, malformed JSON (naming the file).
+StatusOr<RunSummary> ReadRunSummary(const std::string& run_dir);
+
+// The accuracy table as Markdown: one row per run x method (ours automatic, ours with the
+// simulated user, Taylor baseline) with user inputs, ratio to Taylor, 2D error, MPJAE, PA-MPJPE,
+// time per frame and the paper's published counts; `command` is stated at the top.
+StatusOr<std::string> MakeAccuracyTable(const std::vector<std::string>& run_dirs,
+                                        const std::string& command);
+
+// MakeAccuracyTable written atomically to `out_path`.
+Status WriteAccuracyTable(const std::vector<std::string>& run_dirs, const std::string& command,
+                          const std::string& out_path);
+
+}  // namespace silmocap

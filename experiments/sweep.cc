@@ -1,0 +1,432 @@
+#include "experiments/sweep.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include "core/frame_records.h"
+#include "core/progress.h"
+#include "experiments/build_info.h"
+#include "experiments/config.h"
+#include "experiments/report.h"
+#include "experiments/run_experiment.h"
+
+namespace silmocap {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kTmpSuffix = ".tmp";
+
+// The summary metrics every sweep row carries.
+const std::vector<std::string>& RowMetrics() {
+  static const std::vector<std::string> metrics = [] {
+    std::vector<std::string> m = {"frames", "keyframes", "input_ratio"};
+    for (const char* method : {"ours", "ours_auto", "taylor"}) {
+      for (const char* metric : {"inputs", "mpjae_deg.mean", "keyframes.mpjae_deg.mean",
+                                 "joint2d_err_pct_height.median", "pa_mpjpe_pct_height.mean",
+                                 "pck_0.05", "time_ms_per_frame"}) {
+        m.push_back(fmt::format("methods.{}.{}", method, metric));
+      }
+    }
+    m.push_back("methods.ours.silhouette_iou.mean");
+    return m;
+  }();
+  return metrics;
+}
+
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string Num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : ""; }
+
+// Orders swept values numerically when both are numbers (2 < 10), else as text.
+bool ValueLess(const std::string& a, const std::string& b) {
+  char* ea = nullptr;
+  char* eb = nullptr;
+  const double da = std::strtod(a.c_str(), &ea);
+  const double db = std::strtod(b.c_str(), &eb);
+  const bool na = !a.empty() && *ea == '\0';
+  const bool nb = !b.empty() && *eb == '\0';
+  if (na && nb && da != db) return da < db;
+  return a < b;
+}
+
+Status ScalarOrError(const YAML::Node& n, const std::string& where, const std::string& key,
+                     std::string* out) {
+  if (!n.IsScalar()) {
+    return InvalidArgument("{}:{}: {}: expected a single value", where, n.Mark().line + 1, key);
+  }
+  *out = n.Scalar();
+  return Status::Ok();
+}
+
+}  // namespace
+
+std::vector<std::string> SweepSpec::SweptKeys() const {
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : grid) keys.push_back(k);
+  for (const auto& point : list) {
+    for (const auto& [k, v] : point) {
+      if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+    }
+  }
+  return keys;
+}
+
+StatusOr<SweepSpec> LoadSweepFile(const std::string& path) {
+  SILMOCAP_ASSIGN_OR_RETURN(std::string text, ReadFileToString(path));
+  SweepSpec spec;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return DataLoss("{}:{}: malformed YAML: {}", path, e.mark.line + 1, e.msg);
+  }
+  if (!root.IsMap()) return InvalidArgument("{}: expected a mapping (name, sequences, grid, list)", path);
+  try {
+    for (auto it = root.begin(); it != root.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      const int line = it->first.Mark().line + 1;
+      const YAML::Node value = it->second;
+      if (key == "name") {
+        SILMOCAP_RETURN_IF_ERROR(ScalarOrError(value, path, key, &spec.name));
+      } else if (key == "sequences") {
+        if (!value.IsSequence() || value.size() == 0) {
+          return InvalidArgument("{}:{}: sequences: expected a non-empty list of config files", path, line);
+        }
+        for (const YAML::Node& s : value) {
+          std::string file;
+          SILMOCAP_RETURN_IF_ERROR(ScalarOrError(s, path, "sequences[]", &file));
+          spec.sequences.push_back(file);
+        }
+      } else if (key == "set") {
+        if (!value.IsMap()) return InvalidArgument("{}:{}: set: expected a mapping key: value", path, line);
+        for (auto s = value.begin(); s != value.end(); ++s) {
+          std::string v;
+          const std::string k = s->first.as<std::string>();
+          SILMOCAP_RETURN_IF_ERROR(ScalarOrError(s->second, path, "set." + k, &v));
+          spec.fixed.emplace_back(k, v);
+        }
+      } else if (key == "grid") {
+        if (!value.IsMap()) return InvalidArgument("{}:{}: grid: expected a mapping key: [values]", path, line);
+        for (auto g = value.begin(); g != value.end(); ++g) {
+          const std::string k = g->first.as<std::string>();
+          if (!g->second.IsSequence() || g->second.size() == 0) {
+            return InvalidArgument("{}:{}: grid.{}: expected a non-empty list of values", path,
+                                   g->first.Mark().line + 1, k);
+          }
+          std::vector<std::string> values;
+          for (const YAML::Node& v : g->second) {
+            std::string s;
+            SILMOCAP_RETURN_IF_ERROR(ScalarOrError(v, path, "grid." + k, &s));
+            values.push_back(s);
+          }
+          spec.grid.emplace_back(k, values);
+        }
+      } else if (key == "list") {
+        if (!value.IsSequence()) return InvalidArgument("{}:{}: list: expected a list of mappings", path, line);
+        for (const YAML::Node& p : value) {
+          if (!p.IsMap()) {
+            return InvalidArgument("{}:{}: list[]: expected a mapping key: value", path, p.Mark().line + 1);
+          }
+          std::vector<std::pair<std::string, std::string>> point;
+          for (auto kv = p.begin(); kv != p.end(); ++kv) {
+            std::string v;
+            const std::string k = kv->first.as<std::string>();
+            SILMOCAP_RETURN_IF_ERROR(ScalarOrError(kv->second, path, "list[]." + k, &v));
+            point.emplace_back(k, v);
+          }
+          spec.list.push_back(point);
+        }
+      } else {
+        return InvalidArgument("{}:{}: {}: unknown key (expected name, sequences, set, grid, list)",
+                               path, line, key);
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    return DataLoss("{}:{}: {}", path, e.mark.line + 1, e.msg);
+  }
+  if (spec.sequences.empty()) return InvalidArgument("{}: sequences: missing (at least one base config)", path);
+  return spec;
+}
+
+Status SweepOptions::Validate() const {
+  if (out_dir.empty()) return InvalidArgument("sweep: --out must name a folder");
+  if (jobs < 0) return InvalidArgument("sweep: jobs = {}: must be >= 0 (0 = all cores)", jobs);
+  return Status::Ok();
+}
+
+StatusOr<std::vector<SweepRunPlan>> PlanSweep(const SweepSpec& spec, const std::string& out_dir) {
+  // The points: the grid's Cartesian product (first key slowest), then the list's points.
+  std::vector<std::vector<std::pair<std::string, std::string>>> points;
+  if (!spec.grid.empty()) {
+    std::vector<size_t> index(spec.grid.size(), 0);
+    while (true) {
+      std::vector<std::pair<std::string, std::string>> p;
+      for (size_t i = 0; i < spec.grid.size(); ++i) {
+        p.emplace_back(spec.grid[i].first, spec.grid[i].second[index[i]]);
+      }
+      points.push_back(p);
+      int d = static_cast<int>(spec.grid.size()) - 1;
+      while (d >= 0 && ++index[d] == spec.grid[d].second.size()) index[d--] = 0;
+      if (d < 0) break;
+    }
+  }
+  for (const auto& p : spec.list) points.push_back(p);
+  if (points.empty()) points.emplace_back();  // just the base configs
+
+  const fs::path out(out_dir);
+  std::error_code ec;
+  fs::create_directories(out / "configs", ec);
+  if (!ec) fs::create_directories(out / "runs", ec);
+  if (ec) return Internal("sweep: cannot create {}: {}", out_dir, ec.message());
+
+  std::vector<SweepRunPlan> plans;
+  std::vector<std::string> seen;
+  for (const std::string& sequence : spec.sequences) {
+    SILMOCAP_ASSIGN_OR_RETURN(ExperimentConfig base,
+                              LoadConfigFile(ResolveDataPath(sequence, SourceDir())));
+    for (const auto& [k, v] : spec.fixed) {
+      Status s = ApplyOverride(&base, k + "=" + v);
+      if (!s.ok()) return s.WithContext("sweep set");
+    }
+    for (const auto& point : points) {
+      ExperimentConfig config = base;
+      for (const auto& [k, v] : point) {
+        Status s = ApplyOverride(&config, k + "=" + v);
+        if (!s.ok()) return s.WithContext("sweep point of " + sequence);
+      }
+      SweepRunPlan plan;
+      plan.hash = ConfigHash(config);
+      plan.sequence = config.name;
+      plan.swept = point;
+      plan.config_path = (out / "configs" / (plan.hash + ".yaml")).string();
+      plan.run_dir = (out / "runs" / plan.hash).string();
+      if (std::find(seen.begin(), seen.end(), plan.hash) != seen.end()) continue;  // duplicate point
+      seen.push_back(plan.hash);
+      if (!fs::exists(plan.config_path, ec)) {
+        SILMOCAP_RETURN_IF_ERROR(WriteResolvedConfig(config, SourceDir(), plan.config_path));
+      }
+      plans.push_back(plan);
+    }
+  }
+  return plans;
+}
+
+namespace {
+
+bool RunFinished(const std::string& run_dir) {
+  std::error_code ec;
+  return fs::exists(fs::path(run_dir) / "summary.json", ec);
+}
+
+// Starts `silmocap run` for one plan; stdout/stderr go to DIR/logs/<hash>.log. Returns the pid.
+StatusOr<pid_t> StartRun(const SweepRunPlan& plan, const std::string& binary,
+                         const std::string& cache_dir, const std::string& log_path) {
+  const std::string tmp = plan.run_dir + kTmpSuffix;
+  std::error_code ec;
+  fs::remove_all(tmp, ec);  // a leftover from a killed sweep: redo the run from scratch
+  std::vector<std::string> args = {binary, "run", plan.config_path, "--out", tmp, "--quiet"};
+  if (!cache_dir.empty()) {
+    args.push_back("--cache");
+    args.push_back(cache_dir);
+  }
+  const pid_t pid = fork();
+  if (pid < 0) return Internal("sweep: fork failed for run {}", plan.hash);
+  if (pid == 0) {
+    const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      close(fd);
+    }
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+std::string SelfExecutable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : p.string();
+}
+
+}  // namespace
+
+StatusOr<SweepResult> RunSweep(const SweepSpec& spec, const SweepOptions& options) {
+  SILMOCAP_RETURN_IF_ERROR(options.Validate());
+  SweepResult result;
+  SILMOCAP_ASSIGN_OR_RETURN(result.runs, PlanSweep(spec, options.out_dir));
+  result.planned = static_cast<int>(result.runs.size());
+  const std::string binary =
+      options.silmocap_binary.empty() ? SelfExecutable() : options.silmocap_binary;
+  if (binary.empty() || access(binary.c_str(), X_OK) != 0) {
+    return NotFound("sweep: silmocap binary '{}' is not executable", binary);
+  }
+  // Every run shares one absolute render cache, so runs that differ only in solver keys render
+  // once.
+  const std::string cache = options.cache_dir.empty()
+                                ? (fs::path(SourceDir()) / "results" / "cache").string()
+                                : fs::absolute(options.cache_dir).string();
+  std::vector<const SweepRunPlan*> todo;
+  for (const SweepRunPlan& p : result.runs) {
+    if (RunFinished(p.run_dir)) {
+      ++result.skipped;
+    } else {
+      todo.push_back(&p);
+    }
+  }
+  std::error_code ec;
+  fs::create_directories(fs::path(options.out_dir) / "logs", ec);
+  const int jobs = options.jobs > 0 ? options.jobs
+                                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  Progress bar("sweep " + spec.name, static_cast<int64_t>(todo.size()), false);
+  std::map<pid_t, const SweepRunPlan*> running;
+  std::vector<std::string> failures;
+  size_t next = 0;
+  int done = 0;
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
+      const SweepRunPlan* p = todo[next++];
+      const std::string log = (fs::path(options.out_dir) / "logs" / (p->hash + ".log")).string();
+      SILMOCAP_ASSIGN_OR_RETURN(pid_t pid, StartRun(*p, binary, cache, log));
+      running[pid] = p;
+    }
+    int wstatus = 0;
+    const pid_t pid = waitpid(-1, &wstatus, 0);
+    if (pid < 0) break;
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const SweepRunPlan* p = it->second;
+    running.erase(it);
+    const std::string tmp = p->run_dir + kTmpSuffix;
+    if (WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 && RunFinished(tmp)) {
+      fs::rename(tmp, p->run_dir, ec);
+      if (ec) {
+        // The same run finished elsewhere first (e.g. two sweeps over one folder): keep theirs.
+        fs::remove_all(tmp, ec);
+      }
+      ++result.ran;
+    } else {
+      ++result.failed;
+      failures.push_back(fmt::format("{} ({}; see logs/{}.log)", p->hash, p->sequence, p->hash));
+      fs::remove_all(tmp, ec);
+    }
+    ++done;
+    if (options.show_progress) bar.Update(done);
+  }
+  bar.Finish();
+  SILMOCAP_RETURN_IF_ERROR(AggregateSweep(spec, options.out_dir));
+  if (!failures.empty()) {
+    std::string list;
+    for (const std::string& f : failures) list += "\n  " + f;
+    return Internal("sweep: {} of {} runs failed:{}", failures.size(), todo.size(), list);
+  }
+  return result;
+}
+
+Status AggregateSweep(const SweepSpec& spec, const std::string& out_dir) {
+  const std::vector<std::string> swept = spec.SweptKeys();
+  struct Row {
+    std::string run;
+    std::string sequence;
+    std::vector<std::string> swept_values;
+    std::vector<double> metrics;
+  };
+  std::vector<Row> rows;
+  const fs::path runs = fs::path(out_dir) / "runs";
+  std::error_code ec;
+  std::vector<fs::path> dirs;
+  for (fs::directory_iterator it(runs, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_directory() && it->path().extension() != kTmpSuffix) dirs.push_back(it->path());
+  }
+  std::sort(dirs.begin(), dirs.end());
+  for (const fs::path& dir : dirs) {
+    if (!RunFinished(dir.string())) continue;
+    SILMOCAP_ASSIGN_OR_RETURN(RunSummary summary, ReadRunSummary(dir.string()));
+    SILMOCAP_ASSIGN_OR_RETURN(ExperimentConfig config,
+                              LoadConfigFile((dir / "config.resolved.yaml").string()));
+    Row row;
+    row.run = dir.filename().string();
+    row.sequence = summary.name;
+    for (const std::string& k : swept) {
+      StatusOr<std::string> v = GetConfigValue(config, k);
+      row.swept_values.push_back(v.ok() ? *v : "");
+    }
+    for (const std::string& m : RowMetrics()) row.metrics.push_back(summary.Get(m));
+    rows.push_back(row);
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    if (a.sequence != b.sequence) return a.sequence < b.sequence;
+    for (size_t i = 0; i < a.swept_values.size(); ++i) {
+      if (a.swept_values[i] != b.swept_values[i]) return ValueLess(a.swept_values[i], b.swept_values[i]);
+    }
+    return a.run < b.run;
+  });
+  std::string csv = "run,sequence";
+  for (const std::string& k : swept) {
+    csv += ',';
+    csv += CsvField(k);
+  }
+  for (const std::string& m : RowMetrics()) {
+    csv += ',';
+    csv += m;
+  }
+  csv += "\n";
+  std::string md = fmt::format("# Sweep {}\n\n{} finished runs (from {}/runs).\n\n| sequence |",
+                               spec.name, rows.size(), out_dir);
+  for (const std::string& k : swept) md += " " + k + " |";
+  md += " ours inputs | ours MPJAE (deg) | ours 2D err (% h) | taylor MPJAE (deg) | "
+        "time/frame (ms) |\n|---|";
+  for (size_t i = 0; i < swept.size() + 5; ++i) md += "---:|";
+  md += "\n";
+  auto metric = [](const Row& r, const std::string& name) {
+    const auto& names = RowMetrics();
+    const size_t i = std::find(names.begin(), names.end(), name) - names.begin();
+    return i < r.metrics.size() ? r.metrics[i] : NAN;
+  };
+  auto fixed = [](double v, int d) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, d) : "-"; };
+  for (const Row& r : rows) {
+    csv += r.run;
+    csv += ',';
+    csv += CsvField(r.sequence);
+    for (const std::string& v : r.swept_values) {
+      csv += ',';
+      csv += CsvField(v);
+    }
+    for (double v : r.metrics) {
+      csv += ',';
+      csv += Num(v);
+    }
+    csv += "\n";
+    md += "| " + r.sequence + " |";
+    for (const std::string& v : r.swept_values) md += " " + v + " |";
+    md += fmt::format(" {} | {} | {} | {} | {} |\n", fixed(metric(r, "methods.ours.inputs"), 0),
+                      fixed(metric(r, "methods.ours.mpjae_deg.mean"), 2),
+                      fixed(metric(r, "methods.ours.joint2d_err_pct_height.median"), 2),
+                      fixed(metric(r, "methods.taylor.mpjae_deg.mean"), 2),
+                      fixed(metric(r, "methods.ours.time_ms_per_frame"), 2));
+  }
+  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic((fs::path(out_dir) / "sweep.csv").string(), csv));
+  return WriteFileAtomic((fs::path(out_dir) / "sweep.md").string(), md);
+}
+
+}  // namespace silmocap

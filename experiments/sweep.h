@@ -1,0 +1,76 @@
+// Parameter sweeps (issue 5 part 1): `silmocap sweep SWEEP.yaml --out DIR [--jobs N]`.
+//
+// SWEEP.yaml:
+//   name: divisions
+//   sequences: [experiments/paper_walk.yaml, experiments/paper_dance.yaml]  # base configs
+//   set: {render.size: 320x240}              # optional: fixed overrides for every run
+//   grid:                                    # the Cartesian product over any dotted keys ...
+//     solver.fit2d.angle_divisions: [2, 4, 8, 16]
+//     solver.fit2d.foreshortening_divisions: [2, 5, 10]
+//   list:                                    # ... and/or explicit points
+//     - {solver.silhouette.threshold: 20, render.noise: 2}
+//
+// Each run is a resolved config file DIR/configs/<hash>.yaml executed by an independent
+// `silmocap run` subprocess into DIR/runs/<hash>.tmp, renamed to DIR/runs/<hash> when it
+// succeeded: a finished run is skipped on the next invocation, and a sweep killed at any moment
+// loses at most the runs in flight (their .tmp folders are discarded and redone). The same
+// config files could be handed to a cluster scheduler. Aggregation reads only the run folders.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/status.h"
+
+namespace silmocap {
+
+struct SweepSpec {
+  std::string name = "sweep";
+  std::vector<std::string> sequences;                           // base config files
+  std::vector<std::pair<std::string, std::string>> fixed;       // `set:` overrides
+  std::vector<std::pair<std::string, std::vector<std::string>>> grid;
+  std::vector<std::vector<std::pair<std::string, std::string>>> list;
+  // The swept keys (grid keys, then keys that appear in list points), in order.
+  std::vector<std::string> SweptKeys() const;
+};
+
+// Errors name the file, line and key (unknown top-level keys, empty grids, non-scalar values).
+StatusOr<SweepSpec> LoadSweepFile(const std::string& path);
+
+struct SweepRunPlan {
+  std::string hash;         // config hash = run folder name
+  std::string config_path;  // DIR/configs/<hash>.yaml
+  std::string run_dir;      // DIR/runs/<hash>
+  std::string sequence;     // base config name
+  std::vector<std::pair<std::string, std::string>> swept;  // key -> value of this point
+};
+
+struct SweepOptions {
+  std::string out_dir;            // required
+  int jobs = 0;                   // parallel runs; 0 = the number of cores
+  std::string silmocap_binary;    // "" = this process's executable (/proc/self/exe)
+  std::string cache_dir;          // "" = <source>/results/cache (shared by all runs)
+  bool show_progress = true;
+  Status Validate() const;
+};
+
+struct SweepResult {
+  int planned = 0;
+  int skipped = 0;   // already finished before this invocation
+  int ran = 0;
+  int failed = 0;
+  std::vector<SweepRunPlan> runs;
+};
+
+// Resolves every point (validating all overrides before anything runs) and writes the configs.
+StatusOr<std::vector<SweepRunPlan>> PlanSweep(const SweepSpec& spec, const std::string& out_dir);
+
+// Plans, runs what is not finished, then aggregates (sweep.csv, sweep.md). Failed runs are
+// reported in the result and by a non-OK status after aggregation of the finished ones.
+StatusOr<SweepResult> RunSweep(const SweepSpec& spec, const SweepOptions& options);
+
+// Reads DIR/runs/*/ (finished runs only) and writes DIR/sweep.csv and DIR/sweep.md atomically.
+Status AggregateSweep(const SweepSpec& spec, const std::string& out_dir);
+
+}  // namespace silmocap

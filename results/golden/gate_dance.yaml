@@ -1,0 +1,8 @@
+# Gate set: a short, cheap salsa excerpt (30 frames of 320x240 from paper_dance).
+name: gate_dance
+motion: {path: data/mocap/60_01_scaled.bvh, frames: "50:80:1", fps: 25, joint_map: auto}
+render: {camera: orthographic, azimuth_deg: 0, background: data/backgrounds/leuvenA.jpg,
+         size: 320x240, noise: 2.0, shadow: false, seed: 7}
+body: {height_m: 1.75, perturb: 0.0}
+keyframes: "every:5"
+user: {click_noise_px: 2.0, occlusion_tolerance: 0.1, foreshortening_threshold: 0.95, seed: 11}
