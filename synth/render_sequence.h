@@ -21,19 +21,22 @@ namespace silmocap {
 
 // CameraOptions: synth/camera_rig.h (with the azimuth convention).
 
+// Options of a render. The config loader maps render.camera -> camera, render.background ->
+// background, render.size -> camera.width_px/height_px, render.noise -> noise_sigma,
+// render.seed -> seed, body.perturb -> body_perturb. Validate() checks every field (and camera).
 struct RenderOptions {
-  MotionOptions motion;
-  CameraOptions camera;
-  double body_height_m = 1.75;
-  double body_perturb = 0.0;          // PerturbBody fraction, [0, 0.5)
-  double torso_depth_ratio = 0.5;     // BodyDimensions::torso_depth_ratio
+  MotionOptions motion;               // clip, joint map, resampling and frame range
+  CameraOptions camera;               // synth/camera_rig.h
+  double body_height_m = 1.75;        // Table 1 body height (m), [0.5, 3]
+  double body_perturb = 0.0;          // PerturbBody fraction, [0, 0.5), seeded by `seed`
+  double torso_depth_ratio = 0.5;     // BodyDimensions::torso_depth_ratio, (0, 1]
   std::string background;             // image file, or "" / "procedural" for a seeded texture
-  double noise_sigma = 0.0;           // Gaussian sensor noise (8-bit levels, >= 0)
-  bool shadow = false;                // cast shadow on the ground
+  double noise_sigma = 0.0;           // Gaussian sensor noise (8-bit levels), [0, 100]
+  bool shadow = false;                // cast shadow on the ground / backdrop (never in masks)
   double flicker = 0.0;               // per-frame illumination gain jitter (fraction, [0, 0.5])
-  int supersampling = 1;              // rays per pixel per axis (1..4)
-  int threads = 0;                    // 0 = all cores
-  uint64_t seed = 1;
+  int supersampling = 1;              // colour rays per pixel per axis, [1, 4]
+  int threads = 0;                    // worker threads, [0, 256]; 0 = all cores
+  uint64_t seed = 1;                  // noise, flicker, procedural texture, body perturbation
   Status Validate() const;
 };
 
