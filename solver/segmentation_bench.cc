@@ -76,12 +76,9 @@ void RunBackgroundSilhouette(benchmark::State& state, BackgroundMethod method) {
     benchmark::DoNotOptimize(silhouette);
     if (silhouette.ok() && silhouette->performer_found) ++found;
   }
+  // One iteration is one frame: the Time column (ms) is ms per frame and
+  // items_per_second is frames per second.
   state.SetItemsProcessed(state.iterations());
-  // seconds / (iterations / 1000) = milliseconds per frame (real time, see
-  // UseRealTime()).
-  state.counters["ms_per_frame"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * 1e-3,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["found_fraction"] =
       state.iterations() > 0 ? static_cast<double>(found) / state.iterations()
                              : 0.0;
