@@ -172,37 +172,53 @@ void BoundsCallback(const RTCBoundsFunctionArguments* args) {
   args->bounds_o->upper_z = static_cast<float>(hi.z + kPad);
 }
 
-// rtcIntersect1 / rtcOccluded1 call these with N == 1 (we never use ray streams).
+// Called with N = 1 (rtcIntersect1 / rtcOccluded1) or N = 8 (rtcIntersect8 packets); each valid
+// lane is tested on its own with the analytic intersection.
 void IntersectCallback(const RTCIntersectFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;
   const auto* shapes = static_cast<const CylinderShape*>(args->geometryUserPtr);
-  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
-  const glm::dvec3 o(rh->ray.org_x, rh->ray.org_y, rh->ray.org_z);
-  const glm::dvec3 d(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z);
-  double t = 0.0;
-  glm::dvec3 n;
-  if (!IntersectCylinder(shapes[args->primID], o, d, rh->ray.tnear, rh->ray.tfar, &t, &n)) return;
-  rh->ray.tfar = static_cast<float>(t);
-  rh->hit.Ng_x = static_cast<float>(n.x);
-  rh->hit.Ng_y = static_cast<float>(n.y);
-  rh->hit.Ng_z = static_cast<float>(n.z);
-  rh->hit.u = 0.0f;
-  rh->hit.v = 0.0f;
-  rh->hit.primID = args->primID;
-  rh->hit.geomID = args->geomID;
-  rh->hit.instID[0] = args->context->instID[0];
+  const unsigned n = args->N;
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, n);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, n);
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    const glm::dvec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i),
+                       RTCRayN_org_z(ray, n, i));
+    const glm::dvec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i),
+                       RTCRayN_dir_z(ray, n, i));
+    double t = 0.0;
+    glm::dvec3 nrm;
+    if (!IntersectCylinder(shapes[args->primID], o, d, RTCRayN_tnear(ray, n, i),
+                           RTCRayN_tfar(ray, n, i), &t, &nrm)) {
+      continue;
+    }
+    RTCRayN_tfar(ray, n, i) = static_cast<float>(t);
+    RTCHitN_Ng_x(hit, n, i) = static_cast<float>(nrm.x);
+    RTCHitN_Ng_y(hit, n, i) = static_cast<float>(nrm.y);
+    RTCHitN_Ng_z(hit, n, i) = static_cast<float>(nrm.z);
+    RTCHitN_u(hit, n, i) = 0.0f;
+    RTCHitN_v(hit, n, i) = 0.0f;
+    RTCHitN_primID(hit, n, i) = args->primID;
+    RTCHitN_geomID(hit, n, i) = args->geomID;
+    RTCHitN_instID(hit, n, i, 0) = args->context->instID[0];
+  }
 }
 
 void OccludedCallback(const RTCOccludedFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;
   const auto* shapes = static_cast<const CylinderShape*>(args->geometryUserPtr);
-  auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-  const glm::dvec3 o(ray->org_x, ray->org_y, ray->org_z);
-  const glm::dvec3 d(ray->dir_x, ray->dir_y, ray->dir_z);
-  double t = 0.0;
-  glm::dvec3 n;
-  if (IntersectCylinder(shapes[args->primID], o, d, ray->tnear, ray->tfar, &t, &n)) {
-    ray->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded" marker
+  const unsigned n = args->N;
+  RTCRayN* ray = args->ray;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    const glm::dvec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i),
+                       RTCRayN_org_z(ray, n, i));
+    const glm::dvec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i),
+                       RTCRayN_dir_z(ray, n, i));
+    double t = 0.0;
+    glm::dvec3 nrm;
+    if (IntersectCylinder(shapes[args->primID], o, d, RTCRayN_tnear(ray, n, i),
+                          RTCRayN_tfar(ray, n, i), &t, &nrm)) {
+      RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();  // "occluded"
+    }
   }
 }
 
@@ -282,6 +298,42 @@ SceneHit EmbreeScene::Intersect(const glm::dvec3& origin, const glm::dvec3& dire
   out.t = rh.ray.tfar;
   out.normal = glm::dvec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
   return out;
+}
+
+void EmbreeScene::Intersect8(const glm::dvec3* origins, const glm::dvec3* directions, int count,
+                             SceneHit* hits) const {
+  for (int i = 0; i < count; ++i) hits[i] = SceneHit();
+  if (!impl_->scene || count <= 0) return;
+  alignas(32) int valid[8];
+  alignas(32) RTCRayHit8 rh;
+  for (int i = 0; i < 8; ++i) {
+    const int k = i < count ? i : 0;
+    valid[i] = i < count ? -1 : 0;
+    rh.ray.org_x[i] = static_cast<float>(origins[k].x);
+    rh.ray.org_y[i] = static_cast<float>(origins[k].y);
+    rh.ray.org_z[i] = static_cast<float>(origins[k].z);
+    rh.ray.dir_x[i] = static_cast<float>(directions[k].x);
+    rh.ray.dir_y[i] = static_cast<float>(directions[k].y);
+    rh.ray.dir_z[i] = static_cast<float>(directions[k].z);
+    rh.ray.tnear[i] = 0.0f;
+    rh.ray.tfar[i] = 1e30f;
+    rh.ray.time[i] = 0.0f;
+    rh.ray.mask[i] = 0xFFFFFFFFu;
+    rh.ray.id[i] = 0;
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect8(valid, impl_->scene, &context, &rh);
+  for (int i = 0; i < count; ++i) {
+    if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+    hits[i].segment = static_cast<int>(rh.hit.primID[i]);
+    hits[i].t = rh.ray.tfar[i];
+    hits[i].normal = glm::dvec3(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]);
+  }
 }
 
 bool EmbreeScene::Occluded(const glm::dvec3& origin, const glm::dvec3& direction, double t_min,

@@ -80,6 +80,9 @@ class EmbreeScene {
   // Nearest hit along origin + t * direction (direction unit), t in (0, t_max).
   SceneHit Intersect(const glm::dvec3& origin, const glm::dvec3& direction,
                      double t_max = 1e30) const;
+  // Intersect for up to 8 rays at once (an Embree ray packet; same results as Intersect).
+  void Intersect8(const glm::dvec3* origins, const glm::dvec3* directions, int count,
+                  SceneHit* hits) const;
   // True when anything lies along origin + t * direction, t in (t_min, t_max).
   bool Occluded(const glm::dvec3& origin, const glm::dvec3& direction, double t_min,
                 double t_max = 1e30) const;

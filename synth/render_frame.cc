@@ -199,8 +199,24 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
   const bool plain_background =
       !opt.shadow && opt.noise_sigma == 0.0 && gain == 1.0;
   auto render_tile = [&](const tbb::blocked_range2d<int>& tile) {
+    const int cx0 = tile.cols().begin(), cx1 = tile.cols().end();
     for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
-      for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
+     for (int x8 = cx0; x8 < cx1; x8 += 8) {
+      // Centre rays of up to 8 neighbouring pixels go to Embree as one packet.
+      const int count = std::min(8, cx1 - x8);
+      glm::dvec3 po[8], pd[8];
+      SceneHit ph[8];
+      int lane_of[8];
+      int lanes = 0;
+      for (int k = 0; k < count; ++k) {
+        lane_of[k] = -1;
+        if (!body_rect.Contains(x8 + k, y)) continue;
+        glm::dvec3 unused;
+        rays.Ray(x8 + k + 0.5, y + 0.5, &po[lanes], &pd[lanes], &unused);
+        lane_of[k] = lanes++;
+      }
+      if (lanes > 0) scene.Intersect8(po, pd, lanes, ph);
+      for (int x = x8; x < x8 + count; ++x) {
         const size_t idx = static_cast<size_t>(y) * w + x;
         const bool may_hit = body_rect.Contains(x, y);
         if (!may_hit && plain_background) {
@@ -216,8 +232,7 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
         }
         glm::dvec3 o, d, raw_o;
         rays.Ray(x + 0.5, y + 0.5, &o, &d, &raw_o);
-        SceneHit centre_hit;
-        if (may_hit) centre_hit = scene.Intersect(o, d);
+        const SceneHit centre_hit = lane_of[x - x8] >= 0 ? ph[lane_of[x - x8]] : SceneHit();
         out->parts.pixels[idx] = static_cast<uint8_t>(centre_hit.segment + 1);
         out->mask.pixels[idx] = centre_hit.segment >= 0 ? 255 : 0;
         glm::dvec3 colour(0.0);
@@ -251,6 +266,7 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
           p[c] = static_cast<uint8_t>(std::clamp(colour[c], 0.0, 255.0) + 0.5);
         }
       }
+     }
     }
   };
 
