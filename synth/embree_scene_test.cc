@@ -115,6 +115,22 @@ TEST(EmbreeScene, AgreesWithAnalyticNearestHit) {
     }
   }
   EXPECT_GT(hits, 100);
+  // Packets give the same answers as single rays, including partly filled packets.
+  for (int k0 = 0; k0 < 400; k0 += 7) {
+    glm::dvec3 o[8], d[8];
+    SceneHit h[8];
+    const int count = 1 + (k0 / 7) % 8;
+    for (int i = 0; i < count; ++i) {
+      o[i] = glm::dvec3(static_cast<float>(-0.1 + 0.006 * (k0 + i)), 0.5, 10);
+      d[i] = glm::dvec3(0, 0, -1);
+    }
+    (*scene)->Intersect8(o, d, count, h);
+    for (int i = 0; i < count; ++i) {
+      const SceneHit single = (*scene)->Intersect(o[i], d[i]);
+      EXPECT_EQ(h[i].segment, single.segment) << "ray " << k0 + i;
+      EXPECT_EQ(h[i].t, single.t);
+    }
+  }
   EXPECT_TRUE((*scene)->Occluded({0, 0.5, 10}, {0, 0, -1}, 0));
   EXPECT_FALSE((*scene)->Occluded({0, 2.0, 10}, {0, 0, -1}, 0));
 }
