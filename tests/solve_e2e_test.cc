@@ -1,0 +1,191 @@
+// End to end: render a short walk (synth), solve it (solver), score the 2D joints against the
+// renderer's truth; and the `silmocap solve` CLI on good and bad input.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "core/frame_records.h"
+#include "core/user_inputs.h"
+#include "solver/frame_source.h"
+#include "solver/lift3d.h"
+#include "solver/solve_pipeline.h"
+#include "synth/render_sequence.h"
+
+namespace silmocap {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kTmp = fs::temp_directory_path() / "silmocap_solve_e2e";
+
+// One short orthographic render of CMU 131_01 (walk) at 25 fps shared by the tests below.
+class SolveEndToEnd : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    fs::remove_all(kTmp);
+    RenderOptions o;
+    o.motion.path = std::string(SILMOCAP_SOURCE_DIR) + "/data/mocap/131_01.bvh";
+    o.motion.fps = 25.0;
+    o.motion.start = 0;
+    o.motion.end = 20;
+    o.camera.type = CameraType::kOrthographic;
+    // Profile: the walker crosses the frame, so the background warm-up sees every pixel free.
+    o.camera.azimuth_deg = 90.0;
+    o.camera.width_px = 320;
+    o.camera.height_px = 240;
+    o.threads = 2;
+    o.seed = 3;
+    StatusOr<RenderSummary> r = RenderSequence(o, (kTmp / "render").string());
+    render_status_ = r.ok() ? Status::Ok() : r.status();
+    body_height_m_ = o.body_height_m;
+  }
+  static void TearDownTestSuite() { fs::remove_all(kTmp); }
+
+  static Status render_status_;
+  static double body_height_m_;
+};
+Status SolveEndToEnd::render_status_;
+double SolveEndToEnd::body_height_m_ = 1.75;
+
+int RunCli(const std::string& args, std::string* output) {
+  const std::string log = (kTmp / "cli.log").string();
+  const std::string cmd = std::string(SILMOCAP_BINARY_DIR) + "/silmocap " + args + " > " + log + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(log);
+  output->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return rc;
+}
+
+TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHeight) {
+  ASSERT_TRUE(render_status_.ok()) << render_status_.message();
+  StatusOr<std::vector<FrameTruth>> truth = ReadTruthFile((kTmp / "render" / "truth.jsonl").string());
+  ASSERT_TRUE(truth.ok()) << truth.status().message();
+  StatusOr<std::unique_ptr<FrameSource>> source = FrameSource::Open((kTmp / "render" / "frames").string());
+  ASSERT_TRUE(source.ok()) << source.status().message();
+  SolverOptions options;
+  options.background.warmup_frames = 20;
+  int observed = 0;
+  StatusOr<std::vector<Frame2d>> frames = Solve2dSequence(
+      **source, options, {}, [&](int, const ImageGray8& mask, const Frame2d& f) {
+        ++observed;
+        if (f.status == "ok") {
+          EXPECT_FALSE(mask.empty());
+        }
+      });
+  ASSERT_TRUE(frames.ok()) << frames.status().message();
+  ASSERT_EQ(frames->size(), truth->size());
+  EXPECT_EQ(observed, static_cast<int>(truth->size()));
+
+  // 2D error of the automatic fit on unoccluded frames, sides from the true orientation (the
+  // 2D stage cannot tell left from right, Sec. 3.3; the user's orientation does).
+  // The renderer's truth marks an upper arm hanging against the torso as hidden (visible
+  // fraction 0.02-0.11 on every frame of this clip), so no frame of this walk passes the
+  // all-limbs rule; then every frame is scored, which is the stricter test.
+  bool score_all = true;
+  for (const FrameTruth& t : *truth) {
+    bool clear = true;
+    for (Segment s : kLimbSegments) clear = clear && t.segments[Index(s)].visible_fraction > 0.9;
+    if (clear) score_all = false;
+  }
+  std::vector<double> errors;
+  int unoccluded = 0, fitted = 0;
+  for (size_t i = 0; i < frames->size(); ++i) {
+    const FrameTruth& t = (*truth)[i];
+    bool clear = true;  // every limb at least 90% visible
+    for (Segment s : kLimbSegments) clear = clear && t.segments[Index(s)].visible_fraction > 0.9;
+    if (!clear && !score_all) continue;
+    ++unoccluded;
+    if ((*frames)[i].status != "ok") continue;
+    ++fitted;
+    const Pose2d p = ToPerformerSided((*frames)[i].pose, t.orientation, t.params.torso_yaw_deg());
+    const double height_px = t.scale * body_height_m_;
+    for (int j = 0; j < kNumJoints; ++j) {
+      errors.push_back(glm::length(p.joints_px[j] - t.joints2d[j]) / height_px);
+    }
+  }
+  ASSERT_GT(unoccluded, 0);
+  EXPECT_EQ(fitted, unoccluded);
+  ASSERT_FALSE(errors.empty());
+  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+  const double median = errors[errors.size() / 2];
+  std::printf("e2e: %d scored frames of %zu (all frames: %d), median 2D joint error %.2f%% of height\n", unoccluded,
+              frames->size(), score_all ? 1 : 0, 100.0 * median);
+  EXPECT_LT(median, 0.05);
+
+  // The 3D pass with the true orientation and directions on every 5th frame.
+  UserInputs inputs;
+  for (size_t i = 0; i < truth->size(); i += 5) {
+    KeyframeInput k;
+    k.frame = static_cast<int>(i);
+    k.orientation = (*truth)[i].orientation;
+    for (int s = 1; s < kNumSegments; ++s) {
+      k.direction[s] = (*truth)[i].segments[s].nearer_end == NearerEnd::kDistal ? DepthDirection::kToward
+                                                                                : DepthDirection::kAway;
+    }
+    inputs.Add(k);
+  }
+  const std::vector<int> keys = SelectKeyframes(*frames, options.keyframes);
+  StatusOr<std::vector<SolvedFrame>> solved = Lift3dSequence(*frames, keys, inputs, options);
+  ASSERT_TRUE(solved.ok()) << solved.status().message();
+  ASSERT_EQ(solved->size(), frames->size());
+  for (int k : keys) EXPECT_TRUE((*solved)[k].keyframe);
+  const fs::path out = kTmp / "api_out";
+  ASSERT_TRUE(WriteSolveOutputs(**source, *frames, *solved, options, 25.0, out.string()).ok());
+  StatusOr<std::vector<SolvedFrame>> back = ReadPosesFile((out / "poses.jsonl").string());
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(back->size(), frames->size());
+  EXPECT_TRUE(fs::exists(out / "motion.bvh"));
+  EXPECT_TRUE(fs::exists(out / "contact_sheet.png"));
+  EXPECT_TRUE(fs::exists(out / "overlays" / "000019.png"));
+}
+
+TEST_F(SolveEndToEnd, CliWritesOutputsAndResolvedOptions) {
+  ASSERT_TRUE(render_status_.ok()) << render_status_.message();
+  const fs::path out = kTmp / "cli_out";
+  std::string log;
+  const int rc = RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + out.string() +
+                            " --keyframes every:4 --set background.warmup_frames=20 --no-overlays",
+                        &log);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_TRUE(fs::exists(out / "poses.jsonl"));
+  EXPECT_TRUE(fs::exists(out / "motion.bvh"));
+  EXPECT_FALSE(fs::exists(out / "overlays"));
+  StatusOr<std::string> json = ReadFileToString((out / "solve.json").string());
+  ASSERT_TRUE(json.ok());
+  EXPECT_NE(json->find("\"solver.keyframes\": \"every:4\""), std::string::npos) << *json;
+  EXPECT_NE(json->find("git_revision"), std::string::npos);
+}
+
+TEST_F(SolveEndToEnd, CliErrorsNameTheInputAndExitNonZero) {
+  std::string log;
+  fs::create_directories(kTmp);
+  EXPECT_NE(RunCli("solve /nonexistent/clip.avi --out " + (kTmp / "x").string(), &log), 0);
+  EXPECT_NE(log.find("silmocap solve: "), std::string::npos) << log;
+  EXPECT_NE(log.find("/nonexistent/clip.avi"), std::string::npos) << log;
+
+  const fs::path bad_inputs = kTmp / "bad_inputs.yaml";
+  std::ofstream(bad_inputs) << "keyframes:\n  - frame: 0\n    orientation: sideways\n";
+  ASSERT_TRUE(render_status_.ok()) << render_status_.message();
+  EXPECT_NE(RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + (kTmp / "y").string() +
+                       " --inputs " + bad_inputs.string(),
+                   &log),
+            0);
+  EXPECT_NE(log.find(bad_inputs.string() + ":3"), std::string::npos) << log;
+
+  EXPECT_NE(RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + (kTmp / "z").string() +
+                       " --set fit2d.angle_divisions=abc",
+                   &log),
+            0);
+  EXPECT_NE(log.find("fit2d.angle_divisions = 'abc': not an integer"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(kTmp / "z" / "poses.jsonl"));
+}
+
+}  // namespace
+}  // namespace silmocap
