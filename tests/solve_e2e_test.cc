@@ -102,10 +102,16 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
     for (Segment s : kLimbSegments) clear = clear && t.segments[Index(s)].visible_fraction > 0.9;
     if (!clear && !score_all) continue;
     ++unoccluded;
-    if ((*frames)[i].status != "ok") continue;
+    if ((*frames)[i].status != "ok") {
+      std::printf("frame %zu: %s\n", i, (*frames)[i].status.c_str());
+      continue;
+    }
     ++fitted;
     const Pose2d p = ToPerformerSided((*frames)[i].pose, t.orientation, t.params.torso_yaw_deg());
     const double height_px = t.scale * body_height_m_;
+    double frame_sum = 0.0;
+    for (int j = 0; j < kNumJoints; ++j) frame_sum += glm::length(p.joints_px[j] - t.joints2d[j]) / height_px;
+    std::printf("frame %zu: mean 2D joint error %.1f%% of height\n", i, 100.0 * frame_sum / kNumJoints);
     for (int j = 0; j < kNumJoints; ++j) {
       errors.push_back(glm::length(p.joints_px[j] - t.joints2d[j]) / height_px);
     }
