@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 const fs::path kTmp = fs::temp_directory_path() / "silmocap_solve_e2e";
 
-// One short orthographic render of CMU 131_01 (walk) at 25 fps shared by the tests below.
+// One short orthographic render of CMU 131_01 (walk, 25 fps) shared by the tests below.
 class SolveEndToEnd : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -34,7 +34,12 @@ class SolveEndToEnd : public ::testing::Test {
     o.motion.path = std::string(SILMOCAP_SOURCE_DIR) + "/data/mocap/131_01.bvh";
     o.motion.fps = 25.0;
     o.motion.start = 0;
-    o.motion.end = 20;
+    // 40 frames spread over 4.8 s of the walk (every 3rd frame at 25 fps): over a contiguous
+    // 0.8 s the walker covers too little ground for the background warm-up to see the pixels
+    // behind it, and the background absorbs the performer (silhouette height fell to 28 px of
+    // 159 px by frame 9 in that setting).
+    o.motion.end = 120;
+    o.motion.step = 3;
     o.camera.type = CameraType::kOrthographic;
     // Profile: the walker crosses the frame, so the background warm-up sees every pixel free.
     o.camera.azimuth_deg = 90.0;
@@ -70,7 +75,7 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
   StatusOr<std::unique_ptr<FrameSource>> source = FrameSource::Open((kTmp / "render" / "frames").string());
   ASSERT_TRUE(source.ok()) << source.status().message();
   SolverOptions options;
-  options.background.warmup_frames = 20;
+  options.background.warmup_frames = 40;
   int observed = 0;
   StatusOr<std::vector<Frame2d>> frames = Solve2dSequence(
       **source, options, {}, [&](int, const ImageGray8& mask, const Frame2d& f) {
@@ -109,9 +114,6 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
     ++fitted;
     const Pose2d p = ToPerformerSided((*frames)[i].pose, t.orientation, t.params.torso_yaw_deg());
     const double height_px = t.scale * body_height_m_;
-    double frame_sum = 0.0;
-    for (int j = 0; j < kNumJoints; ++j) frame_sum += glm::length(p.joints_px[j] - t.joints2d[j]) / height_px;
-    std::printf("frame %zu: mean 2D joint error %.1f%% of height\n", i, 100.0 * frame_sum / kNumJoints);
     for (int j = 0; j < kNumJoints; ++j) {
       errors.push_back(glm::length(p.joints_px[j] - t.joints2d[j]) / height_px);
     }
@@ -149,7 +151,7 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
   EXPECT_EQ(back->size(), frames->size());
   EXPECT_TRUE(fs::exists(out / "motion.bvh"));
   EXPECT_TRUE(fs::exists(out / "contact_sheet.png"));
-  EXPECT_TRUE(fs::exists(out / "overlays" / "000019.png"));
+  EXPECT_TRUE(fs::exists(out / "overlays" / "000039.png"));
 }
 
 TEST_F(SolveEndToEnd, CliWritesOutputsAndResolvedOptions) {
@@ -157,7 +159,7 @@ TEST_F(SolveEndToEnd, CliWritesOutputsAndResolvedOptions) {
   const fs::path out = kTmp / "cli_out";
   std::string log;
   const int rc = RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + out.string() +
-                            " --keyframes every:4 --set background.warmup_frames=20 --no-overlays",
+                            " --keyframes every:4 --set background.warmup_frames=40 --no-overlays",
                         &log);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_TRUE(fs::exists(out / "poses.jsonl"));
