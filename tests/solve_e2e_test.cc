@@ -143,7 +143,22 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
   StatusOr<std::vector<SolvedFrame>> solved = Lift3dSequence(*frames, keys, inputs, options);
   ASSERT_TRUE(solved.ok()) << solved.status().message();
   ASSERT_EQ(solved->size(), frames->size());
-  for (int k : keys) EXPECT_TRUE((*solved)[k].keyframe);
+  std::vector<double> errors3d;
+  for (int k : keys) {
+    EXPECT_TRUE((*solved)[k].keyframe);
+    if ((*solved)[k].status != "ok") continue;
+    const FrameTruth& t = (*truth)[k];
+    const glm::dvec3 pa = (*solved)[k].joints3d[Index(Joint::kPelvis)];
+    const glm::dvec3 pb = t.joints3d[Index(Joint::kPelvis)];
+    for (int j = 0; j < kNumJoints; ++j) {
+      errors3d.push_back(glm::length(((*solved)[k].joints3d[j] - pa) - (t.joints3d[j] - pb)));
+    }
+  }
+  ASSERT_FALSE(errors3d.empty());
+  std::nth_element(errors3d.begin(), errors3d.begin() + errors3d.size() / 2, errors3d.end());
+  // Reported, not asserted: the 3D bound belongs to the evaluation issue.
+  std::printf("e2e: %zu key frames, median pelvis-relative 3D joint error %.3f m\n", keys.size(),
+              errors3d[errors3d.size() / 2]);
   const fs::path out = kTmp / "api_out";
   ASSERT_TRUE(WriteSolveOutputs(**source, *frames, *solved, options, 25.0, out.string()).ok());
   StatusOr<std::vector<SolvedFrame>> back = ReadPosesFile((out / "poses.jsonl").string());
