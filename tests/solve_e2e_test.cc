@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
@@ -23,7 +25,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kTmp = fs::temp_directory_path() / "silmocap_solve_e2e";
+// One folder per test process: ctest runs each test in its own process, in parallel, and every
+// process renders its own copy in SetUpTestSuite.
+const fs::path kTmp =
+    fs::temp_directory_path() / ("silmocap_solve_e2e_" + std::to_string(::getpid()));
 
 // One short orthographic render of CMU 131_01 (walk, 25 fps) shared by the tests below.
 class SolveEndToEnd : public ::testing::Test {
