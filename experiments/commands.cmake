@@ -15,3 +15,5 @@ list(APPEND EXPERIMENTS_SRCS taylor_baseline.cc)
 list(APPEND EXPERIMENTS_SRCS report.cc)
 list(APPEND EXPERIMENTS_SRCS gate.cc)
 list(APPEND EXPERIMENTS_SRCS sweep.cc)
+silmocap_add_benchmark(pipeline_bench SRCS pipeline_bench.cc
+  DEPS silmocap_synth silmocap_solver TBB::tbb)

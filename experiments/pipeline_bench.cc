@@ -1,0 +1,119 @@
+// BM_FullPipeline (issue 5 part 4): frames per second of background subtraction + silhouette +
+// 2D fit (Sec. 3.2-3.3) on 640x480 rendered frames, on all cores. The background model and the
+// silhouette tracker carry state from frame to frame, so they run as the in-order serial stage
+// of a TBB pipeline; the 2D fit (the expensive, per-frame independent part) runs in parallel.
+#include <benchmark/benchmark.h>
+#include <tbb/parallel_pipeline.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include <unistd.h>
+
+#include "core/image.h"
+#include "core/image_io.h"
+#include "solver/background.h"
+#include "solver/fit2d.h"
+#include "solver/frame_source.h"
+#include "solver/silhouette.h"
+#include "synth/render_sequence.h"
+
+namespace silmocap {
+namespace {
+
+constexpr int kFrames = 40;
+
+// Renders the clip once per process (the frames are the benchmark's input, not its work).
+const std::vector<ImageRgb8>* Frames() {
+  static const std::optional<std::vector<ImageRgb8>> frames = []() -> std::optional<std::vector<ImageRgb8>> {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("silmocap_pipeline_bench_" + std::to_string(getpid()));
+    RenderOptions render;
+    render.motion.path = std::string(SILMOCAP_SOURCE_DIR) + "/data/mocap/131_01.bvh";
+    render.motion.fps = 25;
+    render.motion.start = 100;
+    render.motion.end = 100 + kFrames;
+    render.camera.width_px = 640;
+    render.camera.height_px = 480;
+    render.background = std::string(SILMOCAP_SOURCE_DIR) + "/data/backgrounds/building.jpg";
+    render.noise_sigma = 2.0;
+    if (!RenderSequence(render, dir.string()).ok()) return std::nullopt;
+    StatusOr<std::unique_ptr<FrameSource>> source = FrameSource::Open((dir / "frames").string());
+    if (!source.ok()) return std::nullopt;
+    std::vector<ImageRgb8> out;
+    ImageRgb8 frame;
+    while (true) {
+      StatusOr<bool> more = (*source)->Next(&frame);
+      if (!more.ok() || !*more) break;
+      out.push_back(frame);
+    }
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+    return out;
+  }();
+  return frames ? &*frames : nullptr;
+}
+
+void BM_FullPipeline(benchmark::State& state) {
+  const std::vector<ImageRgb8>* frames = Frames();
+  if (frames == nullptr || frames->empty()) {
+    state.SkipWithError("could not render the benchmark clip");
+    return;
+  }
+  BackgroundOptions background;
+  SilhouetteOptions silhouette;
+  Fit2dOptions fit;
+  const size_t tokens = 2 * std::max(1u, std::thread::hardware_concurrency());
+  int64_t processed = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    StatusOr<std::unique_ptr<BackgroundModel>> model = BackgroundModel::Create(background);
+    if (!model.ok()) {
+      state.SkipWithError(model.status().message().c_str());
+      return;
+    }
+    const int warmup = std::min<int>(background.warmup_frames, frames->size());
+    for (int i = 0; i < warmup; ++i) (void)(*model)->Learn((*frames)[i]);
+    SilhouetteExtractor extractor(silhouette);
+    state.ResumeTiming();
+    size_t next = 0;
+    int fitted = 0;
+    tbb::parallel_pipeline(
+        tokens,
+        tbb::make_filter<void, std::shared_ptr<SilhouetteResult>>(
+            tbb::filter_mode::serial_in_order,
+            [&](tbb::flow_control& fc) -> std::shared_ptr<SilhouetteResult> {
+              if (next >= frames->size()) {
+                fc.stop();
+                return nullptr;
+              }
+              StatusOr<ImageGray8> fg = (*model)->Apply((*frames)[next++], silhouette.threshold);
+              if (!fg.ok()) return nullptr;
+              StatusOr<SilhouetteResult> sil = extractor.Extract(*fg);
+              if (!sil.ok() || !sil->performer_found) return nullptr;
+              return std::make_shared<SilhouetteResult>(std::move(sil).value());
+            }) &
+            tbb::make_filter<std::shared_ptr<SilhouetteResult>, int>(
+                tbb::filter_mode::parallel,
+                [&](std::shared_ptr<SilhouetteResult> sil) {
+                  if (!sil) return 0;
+                  StatusOr<Pose2d> pose = FitPose2d(sil->mask, fit);
+                  benchmark::DoNotOptimize(pose);
+                  return pose.ok() ? 1 : 0;
+                }) &
+            tbb::make_filter<int, void>(tbb::filter_mode::serial_out_of_order,
+                                        [&](int ok) { fitted += ok; }));
+    benchmark::DoNotOptimize(fitted);
+    processed += static_cast<int64_t>(frames->size());
+  }
+  state.SetItemsProcessed(processed);
+  state.counters["frames_per_second"] =
+      benchmark::Counter(static_cast<double>(processed), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FullPipeline)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+}  // namespace
+}  // namespace silmocap

@@ -1,0 +1,215 @@
+// End-to-end tests of the evaluation harness (issue 4 part 6, issue 5 parts 1 and 3): `run` on a
+// short clip, determinism, resumable sweeps and the regression gate. Clips are short and images
+// small so the whole file runs in seconds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/frame_records.h"
+#include "experiments/config.h"
+#include "experiments/gate.h"
+#include "experiments/report.h"
+#include "experiments/run_experiment.h"
+#include "experiments/sweep.h"
+
+namespace silmocap {
+namespace {
+namespace fs = std::filesystem;
+
+const char kShortWalk[] =
+    "name: e2e_walk\n"
+    "motion: {path: data/mocap/131_01.bvh, frames: \"100:120:1\", fps: 25}\n"
+    "render: {camera: orthographic, azimuth_deg: 90, background: data/backgrounds/building.jpg,\n"
+    "         size: 320x240, noise: 2.0, seed: 7}\n"
+    "keyframes: \"every:5\"\n"
+    "user: {click_noise_px: 2.0, seed: 11}\n";
+
+fs::path Scratch(const std::string& name) {
+  const fs::path p = fs::path(testing::TempDir()) / ("silmocap_harness_e2e_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// A render cache shared by the tests of this file (the renders are identical).
+std::string Cache() { return (fs::path(testing::TempDir()) / "silmocap_harness_e2e_cache").string(); }
+
+ExperimentConfig ShortWalk() {
+  StatusOr<ExperimentConfig> c = LoadConfigString(kShortWalk, "short_walk");
+  EXPECT_TRUE(c.ok()) << c.status().message();
+  return *c;
+}
+
+// summary.json without the timing fields (any key whose last component starts with "time_").
+nlohmann::json WithoutTimings(nlohmann::json j) {
+  if (!j.is_object()) return j;
+  nlohmann::json out = nlohmann::json::object();
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& key = it.key();
+    const size_t dot = key.rfind('.');
+    const std::string last = dot == std::string::npos ? key : key.substr(dot + 1);
+    if (last.rfind("time_", 0) == 0) continue;
+    out[key] = WithoutTimings(it.value());
+  }
+  return out;
+}
+
+// frames.csv without its time_ms column.
+std::string CsvWithoutTimings(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  int time_col = -1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (time_col < 0) {
+      for (size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i] == "time_ms") time_col = static_cast<int>(i);
+      }
+    }
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (static_cast<int>(i) != time_col) out += cells[i] + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(HarnessRun, ShortClipGivesSaneKeyFrameNumbers) {
+  const fs::path out = Scratch("run");
+  RunOptions options;
+  options.out_dir = out.string();
+  options.cache_dir = Cache();
+  options.show_progress = false;
+  StatusOr<RunResult> r = RunExperiment(ShortWalk(), options);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  for (const char* f : {"config.resolved.yaml", "frames.csv", "summary.json", "summary.md",
+                        "poses.jsonl", "motion.bvh"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  StatusOr<RunSummary> s = ReadRunSummary(out.string());
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_EQ(s->Get("frames"), 20);
+  EXPECT_GT(s->Get("keyframes"), 2);
+  // The issue's bounds on key frames: ours with the simulated user below 15 degrees, the
+  // Taylor-style baseline (true joints + 2 px click noise) below 5 degrees.
+  EXPECT_LT(s->Get("methods.ours.keyframes.mpjae_deg.mean"), 15.0);
+  EXPECT_LT(s->Get("methods.taylor.keyframes.mpjae_deg.mean"), 5.0);
+  // The baseline clicks 14 joints per key frame on top of its direction inputs.
+  EXPECT_GE(s->Get("methods.taylor.inputs"), 14 * s->Get("keyframes"));
+  EXPECT_NEAR(s->Get("input_ratio"),
+              s->Get("methods.ours.inputs") / s->Get("methods.taylor.inputs"), 1e-9);
+  // ours_auto gives no joint corrections.
+  EXPECT_EQ(s->Get("methods.ours_auto.inputs_breakdown.joints"), 0);
+}
+
+TEST(HarnessRun, TwoRunsAreIdenticalApartFromTimings) {
+  const fs::path a = Scratch("det_a");
+  const fs::path b = Scratch("det_b");
+  for (const fs::path& out : {a, b}) {
+    RunOptions options;
+    options.out_dir = out.string();
+    options.cache_dir = Cache();
+    options.show_progress = false;
+    StatusOr<RunResult> r = RunExperiment(ShortWalk(), options);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+  }
+  auto read = [](const fs::path& p) { return ReadFileToString(p.string()).value(); };
+  const nlohmann::json ja = nlohmann::json::parse(read(a / "summary.json"));
+  const nlohmann::json jb = nlohmann::json::parse(read(b / "summary.json"));
+  EXPECT_EQ(WithoutTimings(ja).dump(), WithoutTimings(jb).dump());
+  EXPECT_EQ(CsvWithoutTimings(read(a / "frames.csv")), CsvWithoutTimings(read(b / "frames.csv")));
+  EXPECT_EQ(read(a / "config.resolved.yaml"), read(b / "config.resolved.yaml"));
+  EXPECT_EQ(read(a / "motion.bvh"), read(b / "motion.bvh"));
+}
+
+TEST(HarnessRun, BadConfigValueFailsBeforeRunning) {
+  ExperimentConfig c = ShortWalk();
+  Status s = ApplyOverride(&c, "solver.fit2d.angle_divisions=0");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("angle_divisions"), std::string::npos) << s.message();
+}
+
+TEST(HarnessSweep, SkipsFinishedRunsAndResumesAfterAKill) {
+  const fs::path dir = Scratch("sweep");
+  const fs::path base = dir / "base.yaml";
+  ASSERT_TRUE(WriteFileAtomic(base.string(), kShortWalk).ok());
+  SweepSpec spec;
+  spec.name = "e2e";
+  spec.sequences = {base.string()};
+  spec.grid = {{"user.click_noise_px", {"1", "3"}}};
+  SweepOptions options;
+  options.out_dir = (dir / "out").string();
+  options.jobs = 2;
+  options.cache_dir = Cache();
+  options.silmocap_binary = std::string(SILMOCAP_BINARY_DIR) + "/silmocap";
+  options.show_progress = false;
+
+  StatusOr<SweepResult> first = RunSweep(spec, options);
+  ASSERT_TRUE(first.ok()) << first.status().message();
+  EXPECT_EQ(first->planned, 2);
+  EXPECT_EQ(first->ran, 2);
+  EXPECT_EQ(first->skipped, 0);
+
+  StatusOr<SweepResult> again = RunSweep(spec, options);
+  ASSERT_TRUE(again.ok()) << again.status().message();
+  EXPECT_EQ(again->skipped, 2);
+  EXPECT_EQ(again->ran, 0);
+
+  // Simulate a kill mid-run: one run folder is gone and its half-written .tmp is left behind.
+  const std::string victim = first->runs[1].run_dir;
+  fs::remove_all(victim);
+  fs::create_directories(victim + ".tmp");
+  ASSERT_TRUE(WriteFileAtomic(victim + ".tmp/frames.csv", "partial").ok());
+  StatusOr<SweepResult> resumed = RunSweep(spec, options);
+  ASSERT_TRUE(resumed.ok()) << resumed.status().message();
+  EXPECT_EQ(resumed->skipped, 1);
+  EXPECT_EQ(resumed->ran, 1);
+  EXPECT_TRUE(fs::exists(fs::path(victim) / "summary.json"));
+  EXPECT_FALSE(fs::exists(victim + ".tmp"));
+
+  // sweep.csv: a header and one row per run, with the swept value.
+  const std::string csv = ReadFileToString(options.out_dir + "/sweep.csv").value();
+  int lines = 0;
+  for (char c : csv) lines += c == '\n';
+  EXPECT_EQ(lines, 3) << csv;
+  EXPECT_NE(csv.find("user.click_noise_px"), std::string::npos);
+}
+
+TEST(HarnessGate, WorseSettingFailsTheGate) {
+  const fs::path dir = Scratch("gate");
+  fs::create_directories(dir / "golden");
+  ASSERT_TRUE(WriteFileAtomic((dir / "golden" / "tiny.yaml").string(), kShortWalk).ok());
+  GateOptions options;
+  options.golden_dir = (dir / "golden").string();
+  options.work_dir = (dir / "work").string();
+  options.cache_dir = Cache();
+  options.show_progress = false;
+  options.update = true;
+  StatusOr<GateResult> golden = RunGate(options);
+  ASSERT_TRUE(golden.ok()) << golden.status().message();
+  EXPECT_TRUE(golden->pass);
+  EXPECT_TRUE(fs::exists(dir / "golden" / "tiny.golden.json"));
+
+  options.update = false;
+  StatusOr<GateResult> same = RunGate(options);
+  ASSERT_TRUE(same.ok()) << same.status().message();
+  EXPECT_TRUE(same->pass) << same->Table();
+
+  // Algorithm 1 with only 2 angle divisions: the 2D fit gets worse, and the gate must say so.
+  options.overrides = {"solver.fit2d.angle_divisions=2"};
+  StatusOr<GateResult> worse = RunGate(options);
+  ASSERT_TRUE(worse.ok()) << worse.status().message();
+  EXPECT_FALSE(worse->pass) << worse->Table();
+}
+
+}  // namespace
+}  // namespace silmocap
