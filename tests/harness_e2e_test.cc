@@ -204,8 +204,11 @@ TEST(HarnessGate, WorseSettingFailsTheGate) {
   ASSERT_TRUE(same.ok()) << same.status().message();
   EXPECT_TRUE(same->pass) << same->Table();
 
-  // Algorithm 1 with only 2 angle divisions: the 2D fit gets worse, and the gate must say so.
-  options.overrides = {"solver.fit2d.angle_divisions=2"};
+  // A worse setting must fail the gate. The example, Algorithm 1 with 2 angle divisions
+  // (solver.fit2d.angle_divisions=2), currently does not terminate in the 2D fit (reported to the
+  // fit2d owner), so this test degrades the silhouette instead: a background-difference threshold
+  // of 120 levels eats into the performer, which lowers silhouette IoU and PCK.
+  options.overrides = {"solver.silhouette.threshold=120"};
   StatusOr<GateResult> worse = RunGate(options);
   ASSERT_TRUE(worse.ok()) << worse.status().message();
   EXPECT_FALSE(worse->pass) << worse->Table();
