@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "core/frame_records.h"
@@ -31,13 +33,17 @@ const char kShortWalk[] =
     "user: {click_noise_px: 2.0, seed: 11}\n";
 
 fs::path Scratch(const std::string& name) {
-  const fs::path p = fs::path(testing::TempDir()) / ("silmocap_harness_e2e_" + name);
+  // Per process: ctest runs the tests of this file in parallel processes.
+  const fs::path p = fs::path(testing::TempDir()) /
+                     ("silmocap_harness_e2e_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
 }
 
 // A render cache shared by the tests of this file (the renders are identical).
+// The render cache is shared by all processes on purpose: concurrent renders of one hash are
+// safe (EnsureRender renames into place; the loser discards its copy).
 std::string Cache() { return (fs::path(testing::TempDir()) / "silmocap_harness_e2e_cache").string(); }
 
 ExperimentConfig ShortWalk() {
