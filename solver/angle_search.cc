@@ -28,6 +28,7 @@ IntervalSearchSummary SearchInterval(double start, double end, const IntervalSea
   const double eps = 1e-9 * (end - start);
   while (interval > options.min_step) {
     ++summary.iterations;
+    const double best_before_pass = best;
     double begin = best - interval / 2.0;
     if (begin < start) begin = start;
     double finish = best + interval / 2.0;
@@ -45,7 +46,17 @@ IntervalSearchSummary SearchInterval(double start, double end, const IntervalSea
         best = value;
       }
     }
-    interval = 2.0 * (interval / options.divisions);
+    const double next_interval = 2.0 * (interval / options.divisions);
+    // Interpretation: with numberOfDivision <= 2 the pseudocode's narrowing
+    // (interval <- 2 * interval / divisions) no longer shrinks the interval, so its loop would
+    // never end. When a pass neither narrows the interval nor moves the best value, the next pass
+    // would draw exactly the same hypotheses: stop there. (Passes that move the best value only
+    // do so on a strictly better similarity over a finite grid, so this terminates.)
+    if (next_interval >= interval && best == best_before_pass) {
+      summary.stopped_without_narrowing = true;
+      break;
+    }
+    interval = next_interval;
     step = 2.0 * (step / options.divisions);
   }
   summary.best_value = best;

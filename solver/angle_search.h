@@ -22,6 +22,9 @@ struct IntervalSearchSummary {
   double best_similarity = 0.0;  // maximumSimilarity
   int iterations = 0;            // outer-loop passes
   int evaluations = 0;           // hypotheses drawn and scored
+  // True when the search ended because the interval could not narrow (divisions <= 2) and a
+  // pass found nothing better; false when it reached the minimum step as the paper describes.
+  bool stopped_without_narrowing = false;
 };
 
 // Algorithm 1 over [start, end] (degrees; start < end): `score(angle)` draws the hypothesis and

@@ -63,6 +63,20 @@ TEST(SearchAngle, KeepsTheBestSoFarAcrossIterations) {
   EXPECT_DOUBLE_EQ(r.best_similarity, 0.9);
 }
 
+TEST(SearchAngle, TwoDivisionsTerminatesWithoutNarrowing) {
+  // With numberOfDivision = 2 the pseudocode's interval never shrinks; the search must still end,
+  // and it can only be as good as its coarse grid (step 30 degrees over [45, 135]).
+  auto score = [](double a) { return 1.0 / (1.0 + std::fabs(a - 100.0)); };
+  IntervalSearchOptions options;
+  options.divisions = 2;
+  const IntervalSearchSummary r = SearchAngle(45.0, 135.0, options, score);
+  EXPECT_TRUE(r.stopped_without_narrowing);
+  EXPECT_LT(r.evaluations, 100);
+  EXPECT_NEAR(r.best_value, 90.0, 1e-9);
+  const IntervalSearchSummary paper = SearchAngle(45.0, 135.0, IntervalSearchOptions{}, score);
+  EXPECT_FALSE(paper.stopped_without_narrowing);
+}
+
 TEST(SearchRatio, KnownForeshorteningWithinFiveHundredths) {
   const glm::dvec2 joint(60.0, 40.0);
   const double full = 90.0;
