@@ -56,6 +56,7 @@ struct MethodRun {
   std::string name;
   std::vector<SolvedFrame> solved;
   InputCounts counts;
+  UserInputs inputs;  // what the (simulated) user stated; written as inputs_<name>.yaml
   SequenceMetrics metrics;
   double lift_ms = 0.0;  // wall time of the 3D stage for this method
 };
@@ -243,6 +244,7 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                                                              &methods[0].counts));
     SILMOCAP_ASSIGN_OR_RETURN(methods[0].solved,
                               Lift3dSequence(frames2d, keyframe_indices, inputs, solver));
+    methods[0].inputs = std::move(inputs);
     methods[0].lift_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -262,6 +264,7 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                                            &methods[1].counts));
     SILMOCAP_ASSIGN_OR_RETURN(methods[1].solved,
                               Lift3dSequence(frames2d, keyframe_indices, inputs, solver));
+    methods[1].inputs = std::move(inputs);
     methods[1].lift_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -277,6 +280,7 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
         RunTaylorBaseline(frames2d, keyframe_indices, truth, true_body, clicks, solver));
     methods[2].solved = std::move(taylor.solved);
     methods[2].counts = taylor.counts;
+    methods[2].inputs = std::move(taylor.inputs);
     methods[2].lift_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -345,6 +349,11 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
   summary["time_total_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic((out / "summary.json").string(), summary.dump(2) + "\n"));
+  // The simulated users' inputs, in the file format a real user writes (`solve --inputs`), so a
+  // run's input counts can be inspected and replayed.
+  for (const MethodRun& m : methods) {
+    SILMOCAP_RETURN_IF_ERROR(m.inputs.WriteYaml((out / ("inputs_" + m.name + ".yaml")).string()));
+  }
   SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic(
       (out / "summary.md").string(),
       SummaryMarkdown(config, methods, static_cast<int>(truth.size()),

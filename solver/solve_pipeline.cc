@@ -17,20 +17,6 @@
 namespace silmocap {
 namespace {
 
-// Feeds the background model its warm-up prefix (Sec. 3.2: the background is built from frames
-// before the first silhouette), then rewinds so that every frame is solved.
-Status WarmUp(FrameSource& source, BackgroundModel& model, int warmup_frames) {
-  ImageRgb8 frame;
-  int read = 0;
-  for (; read < warmup_frames; ++read) {
-    SILMOCAP_ASSIGN_OR_RETURN(const bool more, source.Next(&frame));
-    if (!more) break;
-    SILMOCAP_RETURN_IF_ERROR(model.Learn(frame));
-  }
-  if (read == 0) return FailedPrecondition("{}: no frames", source.description());
-  return source.Rewind();
-}
-
 struct Silhouetter {
   std::unique_ptr<BackgroundModel> model;
   std::unique_ptr<SilhouetteExtractor> extractor;
@@ -39,7 +25,11 @@ struct Silhouetter {
 StatusOr<Silhouetter> StartSilhouettes(FrameSource& source, const SolverOptions& options) {
   Silhouetter s;
   SILMOCAP_ASSIGN_OR_RETURN(s.model, BackgroundModel::Create(options.background));
-  SILMOCAP_RETURN_IF_ERROR(WarmUp(source, *s.model, options.background.warmup_frames));
+  // Sec. 3.2: the background is built from frames before the first silhouette is taken. With
+  // background.warmup_spread (default) the warm-up frames are spread over the whole source (a
+  // performer who lingers in the first second would otherwise be learnt as background); the
+  // source is rewound afterwards so every frame is solved.
+  SILMOCAP_RETURN_IF_ERROR(LearnBackground(source, options.background, s.model.get()).status());
   s.extractor = std::make_unique<SilhouetteExtractor>(options.silhouette);
   return s;
 }
