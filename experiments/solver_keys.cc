@@ -129,6 +129,7 @@ const std::vector<Key>& Keys() {
                  },
                  [](const SolverOptions& o) { return DoubleText(o.lift3d.body.Height()); }});
     k.push_back(DoubleKey("lift3d.torso_depth_ratio", SILMOCAP_FIELD(lift3d.body.torso_depth_ratio)));
+    k.push_back(DoubleKey("lift3d.in_plane_ratio", SILMOCAP_FIELD(lift3d.in_plane_ratio)));
     k.push_back({"lift3d.scale_source",
                  [](SolverOptions* o, const std::string& t) -> std::string {
                    StatusOr<ScaleSource> s = ParseScaleSource(t);

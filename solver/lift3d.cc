@@ -39,13 +39,15 @@ double TaylorMinimumScale(const Pose2d& pose, const BodyDimensions& body) {
 // Unit 3D direction of a segment from its image joints (Eq. 5), with the sign of dZ from the
 // user's direction; `clamped` is set when the projected length exceeds l (dZ clamped to 0).
 glm::dvec3 LiftDirection(const glm::dvec2& proximal_px, const glm::dvec2& distal_px,
-                         double length_m, double scale, DepthDirection direction, bool* clamped) {
+                         double length_m, double scale, DepthDirection direction,
+                         double in_plane_ratio, bool* clamped) {
   const glm::dvec2 d = ImageDeltaToCamera(proximal_px, distal_px) / scale;  // metres
   const double planar2 = glm::dot(d, d);
   const double l2 = length_m * length_m;
   double dz = 0.0;
   *clamped = planar2 > l2;
-  if (!*clamped) dz = std::sqrt(l2 - planar2);
+  const bool in_plane = planar2 >= in_plane_ratio * in_plane_ratio * l2;
+  if (!*clamped && !in_plane) dz = std::sqrt(l2 - planar2);
   // "toward" = distal end nearer the camera = +z (core/pose.h: tilt > 0).
   if (direction == DepthDirection::kAway) dz = -dz;
   glm::dvec3 v(d.x, d.y, dz);
@@ -164,6 +166,9 @@ StatusOr<ScaleSource> ParseScaleSource(std::string_view name) {
 }
 
 Status Lift3dOptions::Validate() const {
+  if (!(in_plane_ratio > 0.0 && in_plane_ratio <= 1.0)) {
+    return InvalidArgument("lift3d.in_plane_ratio = {}: must be in (0, 1]", in_plane_ratio);
+  }
   return body.Validate().WithContext("lift3d.body");
 }
 
@@ -225,7 +230,7 @@ StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d, const EffectiveInputs& inp
     bool unused = false;
     return LiftDirection(p.joints_px[Index(Joint::kPelvis)], p.joints_px[Index(Joint::kNeck)],
                          body.length(Segment::kTorso), s, inputs.direction[Index(Segment::kTorso)],
-                         &unused);
+                         options.in_plane_ratio, &unused);
   };
 
   // Round 1 on the pose as given: the yaw needed to relabel the profile classes depends only on
@@ -262,7 +267,7 @@ StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d, const EffectiveInputs& inp
     bool clamped = false;
     skel.direction[i] = LiftDirection(pose.joints_px[Index(ProximalJoint(seg))],
                                       pose.joints_px[Index(DistalJoint(seg))], body.length(seg), s,
-                                      dir, &clamped);
+                                      dir, options.in_plane_ratio, &clamped);
     result.clamped[i] = clamped;
     result.num_clamped += clamped ? 1 : 0;
   }

@@ -28,6 +28,13 @@ struct Lift3dOptions {
   // The model the solver assumes (Table 1 by default; height in metres).
   BodyDimensions body = Table1Body(1.75);
   ScaleSource scale_source = ScaleSource::kObservedHeight;
+  // A segment whose projected length is at least this fraction of its model length (at scale s)
+  // is taken to lie in the image plane (dZ = 0) instead of using Eq. (5). Why: the user states a
+  // foreshortening direction only for segments that look noticeably foreshortened (Sec. 4), so
+  // for the others the direction in effect may be stale, and Eq. (5) is at its most sensitive
+  // there (a 3% length error on a nearly parallel segment gives a 14 degree tilt). Matches the
+  // simulated user's default threshold. Range (0, 1]; 1 = always Eq. (5) (the paper).
+  double in_plane_ratio = 0.95;
   Status Validate() const;
 };
 

@@ -86,6 +86,7 @@ TEST_P(LiftKnownPose, PerformerSidedClicksRecoverJoints) {
   const Projected p = ProjectPose(truth, body);  // torso_width_ratio < 0: spacing path
   Lift3dOptions options;
   options.body = body;
+  options.in_plane_ratio = 1.0;  // Eq. (5) exactly, as the paper; the in-plane rule is tested below
   StatusOr<Lift3dResult> r = LiftTo3d(p.pose2d, p.inputs, options);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_NEAR(r->scale, kScale, 1e-9);
@@ -115,6 +116,7 @@ TEST_P(LiftKnownPoseOblique, ImageSidedWithTorsoWidthRatioRecoversJoints) {
   image_sided.image_sided = true;
   Lift3dOptions options;
   options.body = body;
+  options.in_plane_ratio = 1.0;  // Eq. (5) exactly, as the paper; the in-plane rule is tested below
   StatusOr<Lift3dResult> r = LiftTo3d(image_sided, p.inputs, options);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_NEAR(WrapDeg180(r->params.torso_yaw_deg() - yaw), 0.0, 1.0);
@@ -145,6 +147,7 @@ TEST(LiftTo3d, TaylorMinimumScaleEqualsTrueScaleWhenASegmentIsInPlane) {
   p.pose2d.height_px = -1.0;
   Lift3dOptions options;
   options.body = body;
+  options.in_plane_ratio = 1.0;  // Eq. (5) exactly, as the paper; the in-plane rule is tested below
   options.scale_source = ScaleSource::kTaylorMinimum;
   StatusOr<Lift3dResult> r = LiftTo3d(p.pose2d, p.inputs, options);
   ASSERT_TRUE(r.ok());
@@ -162,12 +165,37 @@ TEST(LiftTo3d, TooLongProjectionIsClampedAndFlagged) {
       elbow + glm::dvec2(1.2 * kScale * body.length(Segment::kLeftLowerArm), 0.0);
   Lift3dOptions options;
   options.body = body;
+  options.in_plane_ratio = 1.0;  // Eq. (5) exactly, as the paper; the in-plane rule is tested below
   StatusOr<Lift3dResult> r = LiftTo3d(p.pose2d, p.inputs, options);
   ASSERT_TRUE(r.ok());
   EXPECT_TRUE(r->clamped[Index(Segment::kLeftLowerArm)]);
   EXPECT_EQ(r->num_clamped, 1);
   EXPECT_NEAR(r->params.tilt_deg(Segment::kLeftLowerArm), 0.0, 1e-9);
   EXPECT_NEAR(r->params.angle_deg(Segment::kLeftLowerArm), 0.0, 1e-9);
+}
+
+TEST(LiftTo3d, NearlyUnforeshortenedSegmentsLieInTheImagePlane) {
+  // With the default in_plane_ratio (0.95), a segment whose projected length is >= 95% of its
+  // model length gets dZ = 0 whatever direction is in effect; a clearly foreshortened one keeps
+  // Eq. (5).
+  const BodyDimensions body = Table1Body(1.75);
+  PoseParams truth = TestPose(-30.0, 8.0);
+  truth.set_tilt_deg(Segment::kLeftUpperArm, 10.0);   // cos 10 = 0.985: looks unforeshortened
+  truth.set_tilt_deg(Segment::kRightUpperArm, 40.0);  // cos 40 = 0.77: clearly foreshortened
+  Projected p = ProjectPose(truth, body);
+  p.inputs.direction[Index(Segment::kLeftUpperArm)] = DepthDirection::kAway;  // stale, wrong sign
+  Lift3dOptions options;
+  options.body = body;
+  StatusOr<Lift3dResult> r = LiftTo3d(p.pose2d, p.inputs, options);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_NEAR(r->params.tilt_deg(Segment::kLeftUpperArm), 0.0, 1e-9);
+  EXPECT_NEAR(r->params.tilt_deg(Segment::kRightUpperArm), 40.0, 1e-6);
+  options.in_plane_ratio = 1.0;
+  r = LiftTo3d(p.pose2d, p.inputs, options);
+  ASSERT_TRUE(r.ok());
+  EXPECT_NEAR(r->params.tilt_deg(Segment::kLeftUpperArm), -10.0, 1e-6);
+  options.in_plane_ratio = 0.0;
+  EXPECT_FALSE(LiftTo3d(p.pose2d, p.inputs, options).ok());
 }
 
 TEST(LiftTo3d, DirectionInputChoosesTheSignOfTilt) {
@@ -177,6 +205,7 @@ TEST(LiftTo3d, DirectionInputChoosesTheSignOfTilt) {
   p.inputs.direction[Index(Segment::kLeftUpperArm)] = DepthDirection::kAway;  // truth: toward
   Lift3dOptions options;
   options.body = body;
+  options.in_plane_ratio = 1.0;  // Eq. (5) exactly, as the paper; the in-plane rule is tested below
   StatusOr<Lift3dResult> r = LiftTo3d(p.pose2d, p.inputs, options);
   ASSERT_TRUE(r.ok());
   EXPECT_NEAR(r->params.tilt_deg(Segment::kLeftUpperArm), -truth.tilt_deg(Segment::kLeftUpperArm), 1e-6);
@@ -191,6 +220,7 @@ TEST(LiftTo3d, JointOverridesReplaceAutomaticJoints) {
   p.inputs.joints_px[Joint::kRightWrist] = true_wrist;
   Lift3dOptions options;
   options.body = body;
+  options.in_plane_ratio = 1.0;  // Eq. (5) exactly, as the paper; the in-plane rule is tested below
   StatusOr<Lift3dResult> r = LiftTo3d(p.pose2d, p.inputs, options);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->joints2d[Index(Joint::kRightWrist)], true_wrist);
@@ -243,6 +273,7 @@ TEST(LiftTo3d, RejectsNonFiniteJointsAndInvalidBody) {
   Projected p = ProjectPose(TestPose(-30.0, 8.0), body);
   Lift3dOptions options;
   options.body = body;
+  options.in_plane_ratio = 1.0;  // Eq. (5) exactly, as the paper; the in-plane rule is tested below
   Pose2d bad = p.pose2d;
   bad.joints_px[Index(Joint::kNeck)].x = std::nan("");
   EXPECT_FALSE(LiftTo3d(bad, p.inputs, options).ok());
