@@ -229,6 +229,7 @@ class Fitter {
     seg_[Index(seg)].foreshortening = r.best_value;
   }
   double TorsoX() const;
+  double TorsoRowsWidthRatio(double model_width_px) const;
   void FitArms();
   void FitLegs(Fit2dSummary* summary);
   void Refine();
@@ -266,6 +267,37 @@ double Fitter::TorsoX() const {
   std::sort(mids.begin(), mids.end());
   const size_t m = mids.size() / 2;
   return mids.size() % 2 == 1 ? mids[m] : 0.5 * (mids[m - 1] + mids[m]);
+}
+
+// The torso width measured on scan lines (see Fit2dOptions::torso_width_from_rows): on the rows
+// between 20% and 85% of the way from the neck to the pelvis, the silhouette run through the
+// torso axis, its horizontal length turned into a width across the (tilted) torso; the 25th
+// percentile over the rows, so that rows widened by an arm do not count. Returns width / model
+// width, or -1 when fewer than 5 rows were measured.
+double Fitter::TorsoRowsWidthRatio(double model_width_px) const {
+  const Pose2d p = Compose();
+  const glm::dvec2 neck = p.joints_px[Index(Joint::kNeck)];
+  const glm::dvec2 pelvis = p.joints_px[Index(Joint::kPelvis)];
+  const double dy = pelvis.y - neck.y;
+  if (dy < 5.0 || model_width_px <= 0.0) return -1.0;
+  const glm::dvec2 axis = glm::normalize(pelvis - neck);
+  // A horizontal cut through a band of perpendicular width w along `axis` is w / |axis.y| long.
+  const double across = std::abs(axis.y);
+  std::vector<double> widths;
+  for (int y = static_cast<int>(std::ceil(neck.y + 0.20 * dy));
+       y <= static_cast<int>(std::floor(neck.y + 0.85 * dy)); ++y) {
+    if (y < 0 || y >= sil_.height) continue;
+    const double x_axis = neck.x + (y - neck.y) / axis.y * axis.x;
+    for (const ScanRun& r : RowRuns(sil_, y)) {
+      if (x_axis < r.x_begin || x_axis > r.x_end + 1.0) continue;
+      widths.push_back((r.x_end - r.x_begin + 1.0) * across);
+      break;
+    }
+  }
+  if (widths.size() < 5) return -1.0;
+  std::sort(widths.begin(), widths.end());
+  const double w = widths[widths.size() / 4];
+  return std::clamp(w / model_width_px, 0.0, 1.0);
 }
 
 void Fitter::FitArms() {
@@ -494,6 +526,10 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
     const double width_px = body_.diameter(Segment::kTorso) * s_;
     width_ratio_ = SearchRatio(RatioOpts(width_px), score).best_value;
     scorer_.SetFragment({});
+    if (o_.torso_width_from_rows) {
+      const double rows_ratio = TorsoRowsWidthRatio(width_px);
+      if (rows_ratio > 0.0) width_ratio_ = std::min(width_ratio_, rows_ratio);
+    }
   }
   // Head angle (Algorithm 1, neck limits) and foreshortening, the torso static.
   Freeze({Segment::kTorso});

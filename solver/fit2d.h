@@ -48,6 +48,14 @@ struct Fit2dOptions {
   // pipeline only. >= 0.
   int refine_passes = 1;
   double refine_step_deg = 8.0;
+  // Beyond the paper: also measure the torso width on the scan lines of the torso's middle (the
+  // run through the torso axis, a low percentile over the rows) and keep the smaller of that and
+  // Algorithm 6's width ratio. Why: an arm swinging in front of or behind the torso (profile
+  // views) fills the full-width torso fragment, so Algorithm 6 alone reads a turned torso as
+  // frontal (width ratio ~1), which spreads the shoulders and hips. false = Algorithm 6 only
+  // (default: on paper_walk it cut the simulated user's joint corrections 178 -> 162 but raised
+  // MPJAE 14.0 -> 17.3 degrees, so it stays an option for sweeps).
+  bool torso_width_from_rows = false;
   Status Validate() const;
 };
 
