@@ -13,6 +13,8 @@
 
 #include "synth/background_texture.h"
 #include "synth/camera_rig.h"
+#include "synth/embree_scene.h"
+#include "synth/ground_truth.h"
 #include "synth/render_frame.h"
 
 namespace silmocap {
@@ -95,6 +97,51 @@ BENCHMARK(BM_RenderFrame)->Args({640, 480, 1})->Args({640, 480, 2})->UseRealTime
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderFrameAllPixels)->Args({640, 480, 1})->Args({640, 480, 2})->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+
+// BM_PrimaryRays/640/480: the ray caster alone on one thread: every pixel's primary ray through
+// Embree in 8-ray packets (EmbreeScene::Intersect8), no shading, background or image writes.
+// This is the figure the renderer's "primary rays per second" floor is about. Third argument:
+// 0 = framed for the walking clip (the body covers a few percent of the frame), 1 = framed on
+// one pose (the body fills the frame height: many more hits).
+void BM_PrimaryRays(benchmark::State& state) {
+  CameraOptions co;
+  co.width_px = static_cast<int>(state.range(0));
+  co.height_px = static_cast<int>(state.range(1));
+  co.azimuth_deg = 90.0;
+  const BodyDimensions body = Table1Body();
+  auto clip = BenchClip();
+  if (state.range(2) == 1) clip = {clip[12]};
+  auto rig = MakeCameraRig(clip, body, co);
+  auto scene = EmbreeScene::Create();
+  if (!rig.ok() || !scene.ok()) {
+    state.SkipWithError("setup failed");
+    return;
+  }
+  const Camera& camera = rig->camera;
+  if (!(*scene)->Build(BodyCylinders(CameraFromWorldPose(clip[clip.size() / 2], camera), body)).ok()) {
+    state.SkipWithError("scene build failed");
+    return;
+  }
+  glm::dvec3 origins[8], directions[8];
+  SceneHit hits[8];
+  int64_t rays = 0;
+  int64_t hit_count = 0;
+  for (auto _ : state) {
+    for (int y = 0; y < co.height_px; ++y) {
+      for (int x0 = 0; x0 < co.width_px; x0 += 8) {
+        const int n = std::min(8, co.width_px - x0);
+        for (int k = 0; k < n; ++k) camera.Ray(x0 + k + 0.5, y + 0.5, &origins[k], &directions[k]);
+        (*scene)->Intersect8(origins, directions, n, hits);
+        for (int k = 0; k < n; ++k) hit_count += hits[k].segment >= 0 ? 1 : 0;
+        rays += n;
+      }
+    }
+  }
+  benchmark::DoNotOptimize(hit_count);
+  state.counters["Mrays_per_s"] = benchmark::Counter(1e-6 * rays, benchmark::Counter::kIsRate);
+  state.counters["hit_fraction"] = static_cast<double>(hit_count) / static_cast<double>(std::max<int64_t>(rays, 1));
+}
+BENCHMARK(BM_PrimaryRays)->Args({640, 480, 0})->Args({640, 480, 1})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace silmocap
