@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "solver/fit2d.h"
+#include "solver/similarity.h"
 
 namespace silmocap {
 namespace {
@@ -63,6 +64,41 @@ void BM_Fit2dFramePlain(benchmark::State& state) {
   RunFit(state, o);
 }
 BENCHMARK(BM_Fit2dFramePlain)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace silmocap
+
+namespace silmocap {
+namespace {
+
+// BM_Similarity / BM_Similarity8: S (Eq. 3) of two 200x200 masks (a normalised silhouette's
+// size), bit-packed with popcount vs one byte per pixel. Items = similarity evaluations.
+ImageGray8 BenchDisc(int size, double cx, double cy, double r) {
+  ImageGray8 m(size, size);
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
+      if (dx * dx + dy * dy <= r * r) m.at(x, y) = 255;
+    }
+  }
+  return m;
+}
+
+void BM_Similarity(benchmark::State& state) {
+  const BitMask a = PackMask(BenchDisc(200, 100, 100, 60));
+  const BitMask b = PackMask(BenchDisc(200, 110, 95, 55));
+  for (auto _ : state) benchmark::DoNotOptimize(Similarity(a, b));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Similarity);
+
+void BM_Similarity8(benchmark::State& state) {
+  const ImageGray8 a = BenchDisc(200, 100, 100, 60);
+  const ImageGray8 b = BenchDisc(200, 110, 95, 55);
+  for (auto _ : state) benchmark::DoNotOptimize(Similarity8(a, b));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Similarity8);
 
 }  // namespace
 }  // namespace silmocap
