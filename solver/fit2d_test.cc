@@ -159,6 +159,29 @@ TEST(FitPose2d, ArmsHiddenInTheTorsoAreFlaggedOccluded) {
   EXPECT_LT(MaxJointError(*fit, d.truth), 0.04 * fit->height_px);
 }
 
+TEST(FitPose2d, TorsoWidthFromRowsMeasuresATurnedTorso) {
+  // A torso turned to half its frontal width (a profile view of the elliptic torso), arms
+  // swinging close in front of and behind it. (Measured: Algorithm 6 alone 0.92, rows 0.52.)
+  std::array<double, kNumSegments> a = ArmsOutLegsApart();
+  a[Index(Segment::kLeftUpperArm)] = 255.0;
+  a[Index(Segment::kLeftLowerArm)] = 250.0;
+  a[Index(Segment::kRightUpperArm)] = 285.0;
+  a[Index(Segment::kRightLowerArm)] = 290.0;
+  std::array<SegmentEstimate, kNumSegments> segs{};
+  for (int i = 0; i < kNumSegments; ++i) segs[i].angle_deg = a[i];
+  const Pose2d truth = ComposePose2d({200.0, 40.0 + 300.0 * 77.0 / 175.0}, 300.0, segs, 0.5, 0.5);
+  ImageGray8 mask(400, 400);
+  DrawPose2dModel(truth, 0.5, &mask);
+  Fit2dOptions rows;
+  rows.torso_width_from_rows = true;
+  const StatusOr<Pose2d> with_rows = FitPose2d(mask, rows);
+  const StatusOr<Pose2d> alg6_only = FitPose2d(mask, Fit2dOptions{});
+  ASSERT_TRUE(with_rows.ok() && alg6_only.ok());
+  EXPECT_NEAR(with_rows->torso_width_ratio, 0.5, 0.1);
+  EXPECT_LE(std::abs(with_rows->torso_width_ratio - 0.5),
+            std::abs(alg6_only->torso_width_ratio - 0.5) + 1e-9);
+}
+
 TEST(FitPose2d, FlatWideBlobIsRejected) {
   ImageGray8 m(300, 20);
   for (int x = 5; x < 295; ++x) m.at(x, 10) = 255;
