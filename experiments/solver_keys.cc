@@ -87,6 +87,8 @@ const std::vector<Key>& Keys() {
     k.push_back(DoubleKey("background.adaptation_rate", SILMOCAP_FIELD(background.adaptation_rate)));
     k.push_back(DoubleKey("background.motion_threshold", SILMOCAP_FIELD(background.motion_threshold)));
     k.push_back(IntKey("background.update_guard_px", SILMOCAP_FIELD(background.update_guard_px)));
+    k.push_back(DoubleKey("background.stale_foreground_rate", SILMOCAP_FIELD(background.stale_foreground_rate)));
+    k.push_back(BoolKey("background.warmup_spread", SILMOCAP_FIELD(background.warmup_spread)));
     k.push_back(BoolKey("background.suppress_shadows", SILMOCAP_FIELD(background.suppress_shadows)));
     k.push_back(DoubleKey("background.shadow_min_brightness", SILMOCAP_FIELD(background.shadow_min_brightness)));
     k.push_back(DoubleKey("background.shadow_max_brightness", SILMOCAP_FIELD(background.shadow_max_brightness)));
