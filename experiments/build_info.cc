@@ -76,4 +76,10 @@ std::vector<std::pair<std::string, std::string>> LibraryVersions() {
 
 std::string SourceDir() { return SILMOCAP_SOURCE_DIR; }
 
+std::vector<std::pair<std::string, std::string>> Provenance() {
+  std::vector<std::pair<std::string, std::string>> out = {{"git_revision", GitRevision(SourceDir())}};
+  for (const auto& kv : LibraryVersions()) out.push_back(kv);
+  return out;
+}
+
 }  // namespace silmocap

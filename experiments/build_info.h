@@ -17,6 +17,9 @@ std::string GitRevision(const std::string& source_dir);
 // OpenCV, Embree, OpenImageIO, Ceres, yaml-cpp, fmt, compiler.
 std::vector<std::pair<std::string, std::string>> LibraryVersions();
 
+// ("git_revision", ...) followed by LibraryVersions(): what a render records as its provenance.
+std::vector<std::pair<std::string, std::string>> Provenance();
+
 // The source directory compiled in (SILMOCAP_SOURCE_DIR), used to find data/ and git.
 std::string SourceDir();
 

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "core/progress.h"
+#include "experiments/build_info.h"
 #include "experiments/commands.h"
 #include "synth/render_sequence.h"
 
@@ -102,6 +103,7 @@ StatusOr<RenderOptions> ToOptions(const RenderArgs& a) {
   }
   SILMOCAP_RETURN_IF_ERROR(ParseDouble("--noise", a.noise, &o.noise_sigma));
   SILMOCAP_RETURN_IF_ERROR(ParseInt("--seed", a.seed, &o.seed));
+  o.provenance = Provenance();
   SILMOCAP_RETURN_IF_ERROR(ParseDouble("--azimuth", a.azimuth, &o.camera.azimuth_deg));
   SILMOCAP_RETURN_IF_ERROR(ParseDouble("--perturb", a.perturb, &o.body_perturb));
   SILMOCAP_RETURN_IF_ERROR(ParseDouble("--flicker", a.flicker, &o.flicker));

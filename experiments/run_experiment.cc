@@ -40,14 +40,6 @@ bool RenderComplete(const fs::path& dir) {
   return fs::exists(dir / "truth.jsonl", ec) && fs::exists(dir / "sequence.json", ec);
 }
 
-// The body the renderer drew (the truth the metrics measure against): Table 1 at the config's
-// height, perturbed the same way RenderSequence perturbs it (PerturbBody seeded by render.seed).
-BodyDimensions TrueBody(const RenderOptions& r) {
-  BodyDimensions body = Table1Body(r.body_height_m, r.torso_depth_ratio);
-  if (r.body_perturb > 0.0) body = PerturbBody(body, r.body_perturb, r.seed);
-  return body;
-}
-
 Json NumberOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 std::string CsvNumber(double v) { return std::isfinite(v) ? fmt::format("{}", v) : ""; }
@@ -129,6 +121,7 @@ StatusOr<std::string> EnsureRender(const ExperimentConfig& config, const std::st
   const fs::path tmp = root / fmt::format("{}.tmp.{}", final_dir.filename().string(), getpid());
   fs::remove_all(tmp, ec);
   RenderOptions render = config.render;
+  render.provenance = Provenance();
   render.motion.path = ResolveDataPath(render.motion.path, source);
   if (!render.background.empty() && render.background != "procedural") {
     render.background = ResolveDataPath(render.background, source);
@@ -173,7 +166,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
   const fs::path render_dir(result.render_dir);
   SILMOCAP_ASSIGN_OR_RETURN(std::vector<FrameTruth> truth,
                             ReadTruthFile((render_dir / "truth.jsonl").string()));
-  const BodyDimensions true_body = TrueBody(config.render);
+  // The body the renderer drew: the truth the metrics measure against.
+  const BodyDimensions true_body = RenderBody(config.render);
 
   // The solver's options with the config's key-frame policy.
   SolverOptions solver = config.solver;

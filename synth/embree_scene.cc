@@ -172,6 +172,16 @@ void BoundsCallback(const RTCBoundsFunctionArguments* args) {
   args->bounds_o->upper_z = static_cast<float>(hi.z + kPad);
 }
 
+// Lane i of an N-wide ray against primitive `prim`: the analytic intersection within the lane's
+// [tnear, tfar] (shared by the intersect and occluded callbacks).
+bool LaneHit(const CylinderShape& shape, RTCRayN* ray, unsigned n, unsigned i, double* t,
+             glm::dvec3* normal) {
+  const glm::dvec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+  const glm::dvec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+  return IntersectCylinder(shape, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i), t,
+                           normal);
+}
+
 // Called with N = 1 (rtcIntersect1 / rtcOccluded1) or N = 8 (rtcIntersect8 packets); each valid
 // lane is tested on its own with the analytic intersection.
 void IntersectCallback(const RTCIntersectFunctionNArguments* args) {
@@ -181,16 +191,9 @@ void IntersectCallback(const RTCIntersectFunctionNArguments* args) {
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, n);
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
-    const glm::dvec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i),
-                       RTCRayN_org_z(ray, n, i));
-    const glm::dvec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i),
-                       RTCRayN_dir_z(ray, n, i));
     double t = 0.0;
     glm::dvec3 nrm;
-    if (!IntersectCylinder(shapes[args->primID], o, d, RTCRayN_tnear(ray, n, i),
-                           RTCRayN_tfar(ray, n, i), &t, &nrm)) {
-      continue;
-    }
+    if (!LaneHit(shapes[args->primID], ray, n, i, &t, &nrm)) continue;
     RTCRayN_tfar(ray, n, i) = static_cast<float>(t);
     RTCHitN_Ng_x(hit, n, i) = static_cast<float>(nrm.x);
     RTCHitN_Ng_y(hit, n, i) = static_cast<float>(nrm.y);
@@ -206,18 +209,12 @@ void IntersectCallback(const RTCIntersectFunctionNArguments* args) {
 void OccludedCallback(const RTCOccludedFunctionNArguments* args) {
   const auto* shapes = static_cast<const CylinderShape*>(args->geometryUserPtr);
   const unsigned n = args->N;
-  RTCRayN* ray = args->ray;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
-    const glm::dvec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i),
-                       RTCRayN_org_z(ray, n, i));
-    const glm::dvec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i),
-                       RTCRayN_dir_z(ray, n, i));
     double t = 0.0;
     glm::dvec3 nrm;
-    if (IntersectCylinder(shapes[args->primID], o, d, RTCRayN_tnear(ray, n, i),
-                          RTCRayN_tfar(ray, n, i), &t, &nrm)) {
-      RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();  // "occluded"
+    if (LaneHit(shapes[args->primID], args->ray, n, i, &t, &nrm)) {
+      RTCRayN_tfar(args->ray, n, i) = -std::numeric_limits<float>::infinity();  // "occluded"
     }
   }
 }

@@ -103,6 +103,8 @@ nlohmann::json SequenceJson(const RenderOptions& o, const CameraRig& rig,
                  {"frames", {{"start", o.motion.start}, {"end", o.motion.end},
                              {"step", o.motion.step}}},
                  {"fps_requested", o.motion.fps}};
+  json provenance = json::object();
+  for (const auto& [key, value] : o.provenance) provenance[key] = value;
   return {{"frames", frames},
           {"fps", clip.fps},
           {"camera", cam},
@@ -115,6 +117,7 @@ nlohmann::json SequenceJson(const RenderOptions& o, const CameraRig& rig,
                       {"frame_numbers", numbers}}},
           {"render", render},
           {"seed", o.seed},
+          {"provenance", provenance},
           {"part_labels", "0 = background, 1..10 = head, torso, left_upper_arm, left_lower_arm, "
                           "right_upper_arm, right_lower_arm, left_upper_leg, left_lower_leg, "
                           "right_upper_leg, right_lower_leg"}};

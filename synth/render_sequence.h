@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/body_model.h"
 #include "core/camera.h"
@@ -37,6 +39,9 @@ struct RenderOptions {
   int supersampling = 1;              // colour rays per pixel per axis, [1, 4]
   int threads = 0;                    // worker threads, [0, 256]; 0 = all cores
   uint64_t seed = 1;                  // noise, flicker, procedural texture, body perturbation
+  // Recorded verbatim under "provenance" in sequence.json (git revision, library versions).
+  // synth cannot know them itself; the CLI and the experiment runner fill them in.
+  std::vector<std::pair<std::string, std::string>> provenance;
   Status Validate() const;
 };
 
