@@ -32,6 +32,16 @@ METHODS = [("ours_auto", "ours, automatic"), ("ours", "ours, simulated user"),
            ("taylor", "Taylor baseline")]
 
 
+
+def save(fig, path, written):
+    """Writes a figure atomically (temporary file, then rename) and closes it."""
+    fig.tight_layout()
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, path)
+    plt.close(fig)
+    written.append(path)
+
 def number(text):
     try:
         v = float(text)
@@ -92,10 +102,7 @@ def plot_sweep(folder, out, written):
             ax.legend()
             kind = "time" if metric.endswith("time_ms_per_frame") else safe(metric)
             path = os.path.join(out, f"{tag}_{kind}_vs_{safe(key)}.png")
-            fig.tight_layout()
-            fig.savefig(path, dpi=110)
-            plt.close(fig)
-            written.append(path)
+            save(fig, path, written)
     plot_tradeoff([(r["sequence"], {m: number(r.get(f"methods.{m}.inputs")) for m, _ in METHODS},
                     {m: number(r.get(f"methods.{m}.mpjae_deg.mean")) for m, _ in METHODS})
                    for r in rows], os.path.join(out, f"{tag}_inputs_vs_mpjae.png"), written)
@@ -122,10 +129,7 @@ def plot_tradeoff(points, path, written):
     ax.set_title("User effort vs 3D accuracy")
     ax.grid(True, alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    written.append(path)
+    save(fig, path, written)
 
 
 def plot_run(folder, out, written, tradeoff_points):
@@ -148,10 +152,7 @@ def plot_run(folder, out, written, tradeoff_points):
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     path = os.path.join(out, f"{safe(name)}_mpjae_over_time.png")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    written.append(path)
+    save(fig, path, written)
     methods = summary.get("methods", {})
     tradeoff_points.append((name, {m: methods.get(m, {}).get("inputs") for m, _ in METHODS},
                             {m: methods.get(m, {}).get("mpjae_deg.mean") for m, _ in METHODS}))
