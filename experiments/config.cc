@@ -11,8 +11,10 @@
 
 #include "core/camera.h"
 #include "core/frame_records.h"
+#include "core/text_parse.h"
 #include "experiments/build_info.h"
 #include "experiments/solver_keys.h"
+#include "synth/motion_source.h"
 
 namespace silmocap {
 namespace {
@@ -20,75 +22,17 @@ namespace {
 // ---- Scalar parsing: every failure says what was expected (the caller adds key and value). ----
 
 Status ParseDouble(const std::string& text, double* out) {
-  if (text.empty()) return InvalidArgument("expected a number");
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
-    return InvalidArgument("expected a finite number");
-  }
-  *out = v;
-  return Status::Ok();
-}
-
-Status ParseInt64(const std::string& text, long long* out) {
-  if (text.empty()) return InvalidArgument("expected an integer");
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (end != text.c_str() + text.size() || errno == ERANGE) {
-    return InvalidArgument("expected an integer");
-  }
-  *out = v;
+  if (!ParseFiniteDouble(text, out)) return InvalidArgument("expected a finite number");
   return Status::Ok();
 }
 
 Status ParseInt(const std::string& text, int* out) {
-  long long v = 0;
-  SILMOCAP_RETURN_IF_ERROR(ParseInt64(text, &v));
-  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
-    return InvalidArgument("expected a 32-bit integer");
-  }
-  *out = static_cast<int>(v);
+  if (!ParseInteger(text, out)) return InvalidArgument("expected a 32-bit integer");
   return Status::Ok();
 }
 
 Status ParseBool(const std::string& text, bool* out) {
-  if (text == "true" || text == "yes" || text == "on") {
-    *out = true;
-  } else if (text == "false" || text == "no" || text == "off") {
-    *out = false;
-  } else {
-    return InvalidArgument("expected true or false");
-  }
-  return Status::Ok();
-}
-
-// `motion.frames`: "START:END:STEP" or "START:END" or "START:" (END exclusive; empty = to the
-// end of the clip, stored as -1 like MotionOptions::end).
-Status ParseFrames(const std::string& text, int* start, int* end, int* step) {
-  std::vector<std::string> parts;
-  size_t from = 0;
-  while (true) {
-    const size_t colon = text.find(':', from);
-    parts.push_back(text.substr(from, colon == std::string::npos ? std::string::npos : colon - from));
-    if (colon == std::string::npos) break;
-    from = colon + 1;
-  }
-  if (parts.size() < 2 || parts.size() > 3) return InvalidArgument("expected START:END:STEP");
-  int s = 0, e = -1, k = 1;
-  if (!ParseInt(parts[0], &s).ok() || s < 0) {
-    return InvalidArgument("START must be an integer >= 0 (format START:END:STEP)");
-  }
-  if (!parts[1].empty() && (!ParseInt(parts[1], &e).ok() || e <= s)) {
-    return InvalidArgument("END must be an integer > START, or empty for the clip's end");
-  }
-  if (parts.size() == 3 && (!ParseInt(parts[2], &k).ok() || k < 1)) {
-    return InvalidArgument("STEP must be an integer >= 1");
-  }
-  *start = s;
-  *end = e;
-  *step = k;
+  if (!ParseBoolean(text, out)) return InvalidArgument("expected true or false");
   return Status::Ok();
 }
 
@@ -148,7 +92,7 @@ KeyDef SeedKey(const char* key,
                 [read](const ExperimentConfig& c) { return fmt::format("{}", read(c)); },
                 [ref](ExperimentConfig* c, const std::string& text) {
                   long long v = 0;
-                  SILMOCAP_RETURN_IF_ERROR(ParseInt64(text, &v));
+                  if (!ParseInteger(text, &v)) return InvalidArgument("expected an integer");
                   SILMOCAP_RETURN_IF_ERROR(RequireRange(v >= 0, "must be an integer >= 0"));
                   ref(c) = static_cast<uint64_t>(v);
                   return Status::Ok();
@@ -178,7 +122,7 @@ const std::vector<KeyDef>& Registry() {
                  },
                  [](ExperimentConfig* c, const std::string& v) {
                    MotionOptions& m = c->render.motion;
-                   return ParseFrames(v, &m.start, &m.end, &m.step);
+                   return ParseFrameRange(v, &m.start, &m.end, &m.step);
                  }});
     k.push_back(SILMOCAP_DOUBLE_KEY("motion.fps", render.motion.fps, v >= 0.0 && v <= 1000.0,
                                     "must be in [0, 1000] (0 = the clip's own rate)"));

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "core/progress.h"
+#include "core/text_parse.h"
 #include "experiments/build_info.h"
 #include "experiments/commands.h"
 #include "synth/render_sequence.h"
@@ -39,23 +40,13 @@ struct RenderArgs {
 };
 
 Status ParseDouble(const std::string& flag, const std::string& text, double* out) {
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  auto [ptr, ec] = std::from_chars(begin, end, *out);
-  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(*out)) {
-    return InvalidArgument("{} '{}': not a number", flag, text);
-  }
+  if (!ParseFiniteDouble(text, out)) return InvalidArgument("{} '{}': not a number", flag, text);
   return Status::Ok();
 }
 
 template <typename Int>
 Status ParseInt(const std::string& flag, const std::string& text, Int* out) {
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  auto [ptr, ec] = std::from_chars(begin, end, *out);
-  if (text.empty() || ec != std::errc() || ptr != end) {
-    return InvalidArgument("{} '{}': not an integer", flag, text);
-  }
+  if (!ParseInteger(text, out)) return InvalidArgument("{} '{}': not an integer", flag, text);
   return Status::Ok();
 }
 

@@ -1,44 +1,28 @@
 #include "experiments/solver_keys.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <functional>
 
 #include <fmt/format.h>
+
+#include "core/text_parse.h"
 
 namespace silmocap {
 namespace {
 
 constexpr std::string_view kPrefix = "solver.";
 
-// Scalar parsers: return an empty string on success, else what was expected.
+// Scalar parsers (core/text_parse.h): return an empty string on success, else what was expected.
 std::string ParseInt(const std::string& text, int* out) {
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || v < INT32_MIN || v > INT32_MAX) {
-    return "not an integer";
-  }
-  *out = static_cast<int>(v);
-  return "";
+  return ParseInteger(text, out) ? "" : "not an integer";
 }
 
 std::string ParseDouble(const std::string& text, double* out) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
-    return "not a finite number";
-  }
-  *out = v;
-  return "";
+  return ParseFiniteDouble(text, out) ? "" : "not a finite number";
 }
 
 std::string ParseBool(const std::string& text, bool* out) {
-  if (text == "true") { *out = true; return ""; }
-  if (text == "false") { *out = false; return ""; }
-  return "not a boolean (true | false)";
+  return ParseBoolean(text, out) ? "" : "not a boolean (true | false)";
 }
 
 // Shortest text that reads back to the same double.

@@ -1,23 +1,13 @@
 #include "solver/keyframes.h"
 
 #include <algorithm>
-#include <charconv>
 #include <limits>
 
 #include <fmt/format.h>
 
+#include "core/text_parse.h"
+
 namespace silmocap {
-namespace {
-
-// Strict integer parse of a whole string (no sign other than '-', no trailing text).
-bool ParseInt(std::string_view text, int* out) {
-  if (text.empty()) return false;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, *out);
-  return ec == std::errc() && ptr == end;
-}
-
-}  // namespace
 
 Status KeyframeOptions::Validate() const {
   if (every < 1) return InvalidArgument("keyframes.every = {}: must be >= 1", every);
@@ -39,7 +29,7 @@ StatusOr<KeyframeOptions> ParseKeyframeSpec(const std::string& spec) {
   const bool has_arg = colon != std::string::npos;
   if (kind == "every") {
     options.policy = KeyframePolicy::kEvery;
-    if (!ParseInt(arg, &options.every)) {
+    if (!ParseInteger(arg, &options.every)) {
       return InvalidArgument("keyframe spec '{}': '{}' is not an integer (expected every:K)", spec, arg);
     }
   } else if (kind == "list") {
@@ -49,7 +39,7 @@ StatusOr<KeyframeOptions> ParseKeyframeSpec(const std::string& spec) {
       const size_t comma = std::min(arg.find(',', start), arg.size());
       const std::string item = arg.substr(start, comma - start);
       int f = 0;
-      if (!ParseInt(item, &f)) {
+      if (!ParseInteger(item, &f)) {
         return InvalidArgument("keyframe spec '{}': '{}' is not an integer (expected list:0,5,9)", spec, item);
       }
       options.list.push_back(f);
@@ -59,7 +49,7 @@ StatusOr<KeyframeOptions> ParseKeyframeSpec(const std::string& spec) {
     options.list.erase(std::unique(options.list.begin(), options.list.end()), options.list.end());
   } else if (kind == "auto") {
     options.policy = KeyframePolicy::kAuto;
-    if (has_arg && !ParseInt(arg, &options.auto_window)) {
+    if (has_arg && !ParseInteger(arg, &options.auto_window)) {
       return InvalidArgument("keyframe spec '{}': '{}' is not an integer (expected auto or auto:W)", spec, arg);
     }
   } else {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/bvh.h"
+#include "core/text_parse.h"
 #include "synth/joint_map.h"
 
 namespace silmocap {
@@ -12,13 +13,6 @@ namespace {
 constexpr double kMaxFps = 1000.0;
 
 // Parses all of `s` as an int; false for empty text, trailing characters or overflow.
-bool ParseWholeInt(std::string_view s, int* out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
-  return ec == std::errc() && ptr == s.data() + s.size();
-}
-
 }  // namespace
 
 Status MotionOptions::Validate() const {
@@ -51,15 +45,15 @@ Status ParseFrameRange(const std::string& text, int* start, int* end, int* step)
   const std::string_view end_text =
       s.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1);
   int a = 0, b = -1, k = 1;
-  if (!ParseWholeInt(start_text, &a)) return InvalidArgument("frames '{}': START must be an integer", text);
+  if (!ParseInteger(start_text, &a)) return InvalidArgument("frames '{}': START must be an integer", text);
   if (a < 0) return InvalidArgument("frames '{}': START must be >= 0", text);
   if (!end_text.empty()) {
-    if (!ParseWholeInt(end_text, &b)) return InvalidArgument("frames '{}': END must be an integer", text);
+    if (!ParseInteger(end_text, &b)) return InvalidArgument("frames '{}': END must be an integer", text);
     if (b <= a) return InvalidArgument("frames '{}': END must be > START (END is exclusive)", text);
   }
   if (c2 != std::string::npos) {
     const std::string_view step_text = s.substr(c2 + 1);
-    if (!ParseWholeInt(step_text, &k)) return InvalidArgument("frames '{}': STEP must be an integer", text);
+    if (!ParseInteger(step_text, &k)) return InvalidArgument("frames '{}': STEP must be an integer", text);
     if (k < 1) return InvalidArgument("frames '{}': STEP must be >= 1", text);
   }
   *start = a;
