@@ -1,4 +1,5 @@
 // `silmocap solve INPUT --out DIR ...`: the paper's method on a video or a folder of frames.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -61,7 +62,18 @@ Status RunSolve(const SolveArgs& args) {
     SILMOCAP_ASSIGN_OR_RETURN(frames, Solve2dSequence(*source, options, [&](int done) { progress.Update(done); }));
     progress.Finish();
   }
-  const std::vector<int> keys = SelectKeyframes(frames, options.keyframes);
+  std::vector<int> keys = SelectKeyframes(frames, options.keyframes);
+  // The inputs must name frames of this input; a frame where the user placed joints is
+  // reconstructed as a key frame (otherwise those joints would go unused without a word).
+  for (const KeyframeInput& entry : inputs.entries()) {
+    if (entry.frame < 0 || entry.frame >= static_cast<int>(frames.size())) {
+      return OutOfRange("{}: an entry for frame {} is outside the input (frames 0..{})",
+                        args.inputs_file, entry.frame, static_cast<int>(frames.size()) - 1);
+    }
+    if (!entry.joints_px.empty() && frames[entry.frame].status == "ok") keys.push_back(entry.frame);
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> solved, Lift3dSequence(frames, keys, inputs, options));
   SILMOCAP_RETURN_IF_ERROR(WriteSolveOutputs(*source, frames, solved, options, fps, args.out_dir, !args.no_overlays));
 

@@ -207,12 +207,42 @@ TEST_F(SolveEndToEnd, CliErrorsNameTheInputAndExitNonZero) {
             0);
   EXPECT_NE(log.find(bad_inputs.string() + ":3"), std::string::npos) << log;
 
+  // An inputs file naming a frame the input does not have (the render has 40 frames).
+  const fs::path far_inputs = kTmp / "far_inputs.yaml";
+  std::ofstream(far_inputs) << "keyframes:\n  - frame: 500\n    orientation: left\n";
+  EXPECT_NE(RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + (kTmp / "w").string() +
+                       " --inputs " + far_inputs.string() + " --no-overlays",
+                   &log),
+            0);
+  EXPECT_NE(log.find("frame 500 is outside the input"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(kTmp / "w" / "poses.jsonl"));
+
   EXPECT_NE(RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + (kTmp / "z").string() +
                        " --set fit2d.angle_divisions=abc",
                    &log),
             0);
   EXPECT_NE(log.find("fit2d.angle_divisions = 'abc': not an integer"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(kTmp / "z" / "poses.jsonl"));
+}
+
+TEST_F(SolveEndToEnd, CliMakesFramesWithUserJointsKeyFrames) {
+  ASSERT_TRUE(render_status_.ok()) << render_status_.message();
+  fs::create_directories(kTmp);
+  const fs::path inputs = kTmp / "joint_inputs.yaml";
+  std::ofstream(inputs) << "keyframes:\n  - frame: 7\n    joints: {left_wrist: [100, 120]}\n";
+  const fs::path out = kTmp / "joints_out";
+  std::string log;
+  ASSERT_EQ(RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + out.string() +
+                       " --keyframes every:10 --no-overlays --inputs " + inputs.string(),
+                   &log),
+            0)
+      << log;
+  StatusOr<std::vector<SolvedFrame>> poses = ReadPosesFile((out / "poses.jsonl").string());
+  ASSERT_TRUE(poses.ok()) << poses.status().message();
+  ASSERT_GT(poses->size(), 10u);
+  EXPECT_TRUE((*poses)[7].keyframe);   // not on the every:10 grid: added for the user's joint
+  EXPECT_FALSE((*poses)[6].keyframe);
+  EXPECT_NEAR((*poses)[7].joints2d[Index(Joint::kLeftWrist)].x, 100.0, 1e-9);
 }
 
 }  // namespace
