@@ -243,15 +243,30 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   // ours: the simulated user also corrects joints the automatic 2D pass got wrong (Sec. 4,
-  // "highly occluded parts"). The user judges performer-sided joints; the relabelling uses the
-  // true orientation class and yaw, which is what a person looking at the frame knows.
+  // "highly occluded parts"). The user judges the automatic joints with the sides the solver
+  // gives them (PerformerSidedForLift, from the user's orientation and directions, the same as
+  // ours_auto's): a person corrects the model the solver shows. Judging them with the true sides
+  // instead left uncorrected joints on the other side once the lift relabelled them (in the
+  // profile classes the estimated yaw can fall on the other side of 90 degrees).
   {
     auto t0 = std::chrono::steady_clock::now();
     std::vector<Pose2d> automatic;
     automatic.reserve(keyframe_indices.size());
     for (int i : keyframe_indices) {
-      const FrameTruth& t = truth[i];
-      automatic.push_back(ToPerformerSided(frames2d[i].pose, t.orientation, t.params.torso_yaw_deg()));
+      StatusOr<Pose2d> sided =
+          frames2d[i].status == "ok"
+              ? PerformerSidedForLift(frames2d[i].pose, methods[0].inputs.At(frames2d[i].frame),
+                                      solver.lift3d)
+              : StatusOr<Pose2d>(InvalidArgument("no automatic pose"));
+      if (sided.ok()) {
+        automatic.push_back(std::move(*sided));
+      } else {
+        // No pose the lift would use (no performer, or a degenerate fit; the lift skips or
+        // fails this key frame): the user is scored on the fit as it is, with the true sides.
+        const FrameTruth& t = truth[i];
+        automatic.push_back(
+            ToPerformerSided(frames2d[i].pose, t.orientation, t.params.torso_yaw_deg()));
+      }
     }
     SILMOCAP_ASSIGN_OR_RETURN(UserInputs inputs,
                               SimulateUser(truth, key_frames, automatic, true_body, user,

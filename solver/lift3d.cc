@@ -211,42 +211,59 @@ double EstimateTorsoYaw(const Pose2d& pose2d, BodyOrientation orientation,
   return PickInClass(candidates, orientation);
 }
 
-StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d, const EffectiveInputs& inputs,
-                                const Lift3dOptions& options) {
-  SILMOCAP_RETURN_IF_ERROR(options.Validate());
+namespace {
+
+double ScaleOf(const Pose2d& p, const Lift3dOptions& options) {
+  if (options.scale_source == ScaleSource::kObservedHeight && p.height_px > 0.0) {
+    return p.height_px / options.body.Height();  // Sec. 3.4.1: s from the observed height
+  }
+  return TaylorMinimumScale(p, options.body);
+}
+
+glm::dvec3 TorsoDirOf(const Pose2d& p, double s, const EffectiveInputs& inputs,
+                      const Lift3dOptions& options) {
+  bool unused = false;
+  return LiftDirection(p.joints_px[Index(Joint::kPelvis)], p.joints_px[Index(Joint::kNeck)],
+                       options.body.length(Segment::kTorso), s,
+                       inputs.direction[Index(Segment::kTorso)], options.in_plane_ratio, &unused);
+}
+
+Status CheckFinite(const Pose2d& pose2d) {
   for (const glm::dvec2& j : pose2d.joints_px) {
     if (!std::isfinite(j.x) || !std::isfinite(j.y)) {
       return InvalidArgument("lift3d: 2D pose has a non-finite joint");
     }
   }
-  const BodyDimensions& body = options.body;
-  auto scale_of = [&](const Pose2d& p) {
-    if (options.scale_source == ScaleSource::kObservedHeight && p.height_px > 0.0) {
-      return p.height_px / body.Height();  // Sec. 3.4.1: s from the observed height
-    }
-    return TaylorMinimumScale(p, body);
-  };
-  auto torso_dir_of = [&](const Pose2d& p, double s) {
-    bool unused = false;
-    return LiftDirection(p.joints_px[Index(Joint::kPelvis)], p.joints_px[Index(Joint::kNeck)],
-                         body.length(Segment::kTorso), s, inputs.direction[Index(Segment::kTorso)],
-                         options.in_plane_ratio, &unused);
-  };
+  return Status::Ok();
+}
 
-  // Round 1 on the pose as given: the yaw needed to relabel the profile classes depends only on
-  // side-independent quantities (torso, spacing lengths).
-  Pose2d pose = pose2d;
-  if (pose.image_sided) {
-    const double s0 = scale_of(pose);
-    if (s0 <= 0.0) return InvalidArgument("lift3d: degenerate 2D pose (scale {})", s0);
-    const double yaw0 = EstimateTorsoYaw(pose, inputs.orientation, torso_dir_of(pose, s0), body, s0);
-    pose = ToPerformerSided(pose, inputs.orientation, yaw0);
+}  // namespace
+
+StatusOr<Pose2d> PerformerSidedForLift(const Pose2d& pose2d, const EffectiveInputs& inputs,
+                                       const Lift3dOptions& options) {
+  SILMOCAP_RETURN_IF_ERROR(options.Validate());
+  SILMOCAP_RETURN_IF_ERROR(CheckFinite(pose2d));
+  if (!pose2d.image_sided) return pose2d;
+  // The yaw needed to relabel the profile classes depends only on side-independent quantities
+  // (torso, spacing lengths), so it is read from the pose as given.
+  const double s0 = ScaleOf(pose2d, options);
+  if (!(s0 > 0.0) || !std::isfinite(s0)) {
+    return InvalidArgument("lift3d: degenerate 2D pose (scale {})", s0);
   }
+  const double yaw0 = EstimateTorsoYaw(pose2d, inputs.orientation,
+                                       TorsoDirOf(pose2d, s0, inputs, options), options.body, s0);
+  return ToPerformerSided(pose2d, inputs.orientation, yaw0);
+}
+
+StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d, const EffectiveInputs& inputs,
+                                const Lift3dOptions& options) {
+  SILMOCAP_ASSIGN_OR_RETURN(Pose2d pose, PerformerSidedForLift(pose2d, inputs, options));
+  const BodyDimensions& body = options.body;
   // The user's joint positions (performer-sided names) replace the automatic ones.
   for (const auto& [joint, px] : inputs.joints_px) pose.joints_px[Index(joint)] = px;
 
   Lift3dResult result;
-  result.scale = scale_of(pose);
+  result.scale = ScaleOf(pose, options);
   if (!(result.scale > 0.0) || !std::isfinite(result.scale)) {
     return InvalidArgument("lift3d: degenerate 2D pose (scale {})", result.scale);
   }

@@ -71,6 +71,14 @@ Pose2d ToPerformerSided(const Pose2d& pose2d, BodyOrientation orientation, doubl
 double EstimateTorsoYaw(const Pose2d& pose2d, BodyOrientation orientation,
                         const glm::dvec3& torso_dir, const BodyDimensions& body, double scale);
 
+// The performer-sided pose LiftTo3d lifts, before the user's joint overrides: an image-sided
+// pose is relabelled by ToPerformerSided with the yaw EstimateTorsoYaw reads from it (scale per
+// `options.scale_source`, torso sign from `inputs`); a performer-sided pose is returned as is.
+// Exposed so that whoever corrects joints (a person, or eval's simulated user) names them with
+// the sides the solver will use. Fails on a degenerate pose (non-positive scale).
+StatusOr<Pose2d> PerformerSidedForLift(const Pose2d& pose2d, const EffectiveInputs& inputs,
+                                       const Lift3dOptions& options);
+
 // `inputs` are the user inputs in effect at this frame (orientation, directions, and joint
 // overrides, which replace the corresponding 2D joints before lifting).
 StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d, const EffectiveInputs& inputs,

@@ -283,5 +283,45 @@ TEST(LiftTo3d, RejectsNonFiniteJointsAndInvalidBody) {
   EXPECT_NE(r.status().message().find("lift3d.body"), std::string::npos);
 }
 
+// The sides a corrector sees are the sides the lift uses: with no joint overrides, the lift's
+// performer-sided joints are PerformerSidedForLift's, in both profile classes and a frontal one.
+TEST(PerformerSidedForLift, GivesTheSidesTheLiftUses) {
+  const BodyDimensions body = Table1Body(1.75);
+  for (double yaw : {-95.0, -30.0, 85.0, 150.0}) {
+    PoseParams truth = TestPose(yaw, 0.0);
+    truth.torso_angle_deg() = 90.0;
+    Projected p = ProjectPose(truth, body);
+    Pose2d image_sided = p.pose2d;
+    image_sided.image_sided = true;
+    const double k = body.torso_depth_ratio;
+    const double c = std::cos(yaw * 3.14159265358979323846 / 180.0);
+    image_sided.torso_width_ratio = std::sqrt(c * c + k * k * (1.0 - c * c));
+    Lift3dOptions options;
+    options.body = body;
+    StatusOr<Pose2d> sided = PerformerSidedForLift(image_sided, p.inputs, options);
+    ASSERT_TRUE(sided.ok()) << sided.status().message();
+    EXPECT_FALSE(sided->image_sided);
+    StatusOr<Lift3dResult> r = LiftTo3d(image_sided, p.inputs, options);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    for (int j = 0; j < kNumJoints; ++j) {
+      EXPECT_EQ(sided->joints_px[j], r->joints2d[j]) << "yaw " << yaw << " joint " << j;
+    }
+  }
+}
+
+TEST(PerformerSidedForLift, PerformerSidedPoseIsUnchangedAndDegeneratePoseFails) {
+  const BodyDimensions body = Table1Body(1.75);
+  Projected p = ProjectPose(TestPose(20.0, 5.0), body);
+  Lift3dOptions options;
+  options.body = body;
+  StatusOr<Pose2d> same = PerformerSidedForLift(p.pose2d, p.inputs, options);
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same->joints_px, p.pose2d.joints_px);
+  Pose2d collapsed;  // every joint at the origin, no height: no scale can be read
+  collapsed.image_sided = true;
+  collapsed.height_px = -1.0;
+  EXPECT_FALSE(PerformerSidedForLift(collapsed, p.inputs, options).ok());
+}
+
 }  // namespace
 }  // namespace silmocap
