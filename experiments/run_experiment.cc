@@ -196,7 +196,12 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
           observer_status = mask.status();
           return;
         }
-        StatusOr<MaskScores> scores = CompareMasks(silhouette, *mask);
+        // A frame without a performer comes with an empty (0x0) silhouette: it found nothing,
+        // which scores as an all-background mask of the frame's size.
+        StatusOr<MaskScores> scores =
+            silhouette.width == 0 && silhouette.height == 0
+                ? CompareMasks(ImageGray8(mask->width, mask->height), *mask)
+                : CompareMasks(silhouette, *mask);
         if (!scores.ok()) {
           observer_status = scores.status();
           return;

@@ -145,6 +145,25 @@ TEST(HarnessRun, TaylorBaselineWithExactClicksIsBelowFiveDegrees) {
   EXPECT_LT(s->Get("methods.taylor.keyframes.mpjae_deg.mean"), 5.0);
 }
 
+TEST(HarnessRun, FramesWithoutAPerformerAreScoredAsMisses) {
+  // MOG2 has learnt nothing on the first frames, so they have no performer: their silhouettes
+  // are empty and must score as all-background masks, not abort the run.
+  ExperimentConfig config = ShortWalk();
+  ASSERT_TRUE(ApplyOverrides(&config, {"solver.background.method=mog2"}).ok());
+  const fs::path out = Scratch("mog2");
+  RunOptions options;
+  options.out_dir = out.string();
+  options.cache_dir = Cache();
+  options.show_progress = false;
+  StatusOr<RunResult> r = RunExperiment(config, options);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  StatusOr<RunSummary> s = ReadRunSummary(out.string());
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_GT(s->Get("methods.ours.no_performer_frames"), 0);
+  EXPECT_GT(s->Get("methods.ours.silhouette_iou.mean"), 0.0);
+  EXPECT_LT(s->Get("methods.ours.silhouette_iou.mean"), 1.0);
+}
+
 TEST(HarnessRun, TwoRunsAreIdenticalApartFromTimings) {
   const fs::path a = Scratch("det_a");
   const fs::path b = Scratch("det_b");
