@@ -233,6 +233,7 @@ class Fitter {
   void FitArms();
   void FitLegs(Fit2dSummary* summary);
   void Refine();
+  void RefineTranslation(double step);
 
   const BitMask& sil_;
   const Fit2dOptions& o_;
@@ -437,6 +438,34 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
   }
 }
 
+// Beyond the paper (Fit2dOptions::refine_translation_px): the whole model, limbs attached, tried
+// shifted by +-step along x and along y on the full-model S; the best strict improvement is kept.
+// Why: the torso is placed before any limb is known (x from the rows' midpoints, y from Table
+// 1's ratios of the silhouette's height, which a stride or bent knees shorten), and every joint
+// hangs off it; on paper_walk the automatic pelvis sat a median 4 px too high.
+void Fitter::RefineTranslation(double step) {
+  scorer_.SetStatic({});
+  auto all_rects = [&]() {
+    const Pose2d q = Compose();
+    std::vector<ModelRect> r;
+    for (int i = 0; i < kNumSegments; ++i) r.push_back(SegmentRect(q, body_, s_, SegmentAt(i)));
+    return r;
+  };
+  const glm::dvec2 start = pelvis_;
+  double best = scorer_.Score(all_rects());
+  glm::dvec2 best_pelvis = start;
+  for (const glm::dvec2 d : {glm::dvec2(-step, 0.0), glm::dvec2(step, 0.0), glm::dvec2(0.0, -step),
+                             glm::dvec2(0.0, step)}) {
+    pelvis_ = start + d;
+    const double sc = scorer_.Score(all_rects());
+    if (sc > best) {
+      best = sc;
+      best_pelvis = pelvis_;
+    }
+  }
+  pelvis_ = best_pelvis;
+}
+
 // Beyond the paper (Fit2dOptions::refine_passes): coordinate search on the full-model S over the
 // head and limb angles, each tried at +-step with the step halved four times. Only strict
 // improvements are accepted, so S never decreases.
@@ -459,7 +488,10 @@ void Fitter::Refine() {
       Chain{Segment::kRightLowerLeg, {Segment::kRightLowerLeg}},
   };
   for (int pass = 0; pass < o_.refine_passes; ++pass) {
-    for (double step = o_.refine_step_deg; step >= o_.refine_step_deg / 8.0 - 1e-12; step *= 0.5) {
+    int level = 0;
+    for (double step = o_.refine_step_deg; step >= o_.refine_step_deg / 8.0 - 1e-12;
+         step *= 0.5, ++level) {
+      if (o_.refine_translation_px > 0.0) RefineTranslation(o_.refine_translation_px / (1 << level));
       for (const Chain& chain : chains) {
         SegmentEstimate& e = seg_[Index(chain.seg)];
         if (e.occluded) continue;
@@ -601,6 +633,10 @@ Status Fit2dOptions::Validate() const {
   }
   if (refine_passes < 0) {
     return InvalidArgument("fit2d.refine_passes = {}: must be >= 0", refine_passes);
+  }
+  if (!(refine_translation_px >= 0.0 && refine_translation_px <= 50.0)) {
+    return InvalidArgument("fit2d.refine_translation_px = {}: must be in [0, 50]",
+                           refine_translation_px);
   }
   if (!(refine_step_deg > 0.0 && refine_step_deg <= 90.0)) {
     return InvalidArgument("fit2d.refine_step_deg = {}: must be in (0, 90]", refine_step_deg);

@@ -48,6 +48,11 @@ struct Fit2dOptions {
   // pipeline only. >= 0.
   int refine_passes = 1;
   double refine_step_deg = 8.0;
+  // Beyond the paper: in each step of that search, first the whole model is tried shifted by
+  // +-t along x and y, t halving from this value (pixels of the normalised silhouette, which is
+  // normalized_height_px tall). 0 = angles only. [0, 50]. On paper_walk / paper_dance it moved
+  // ours' MPJAE 9.5 -> 9.2 / 16.2 -> 14.7 degrees (inputs 187 -> 190 / 361 -> 348).
+  double refine_translation_px = 8.0;
   // Beyond the paper: also measure the torso width on the scan lines of the torso's middle (the
   // run through the torso axis, a low percentile over the rows) and keep the smaller of that and
   // Algorithm 6's width ratio. Why: an arm swinging in front of or behind the torso (profile

@@ -182,6 +182,36 @@ TEST(FitPose2d, TorsoWidthFromRowsMeasuresATurnedTorso) {
             std::abs(alg6_only->torso_width_ratio - 0.5) + 1e-9);
 }
 
+TEST(FitPose2d, TranslationRefinementPlacesAPelvisTheHeightRatiosMisplace) {
+  // A stride with foreshortened legs: the silhouette is shorter than the body, so Table 1's
+  // ratios of the silhouette's height put the pelvis too high; shifting the whole model on S
+  // (Fit2dOptions::refine_translation_px) moves it back toward the drawn one. (Measured: 10.1 px
+  // off without the shift, 6.0 px with it.)
+  std::array<double, kNumSegments> a = ArmsOutLegsApart();
+  a[Index(Segment::kLeftUpperLeg)] = 245.0;
+  a[Index(Segment::kLeftLowerLeg)] = 260.0;
+  a[Index(Segment::kRightUpperLeg)] = 300.0;
+  a[Index(Segment::kRightLowerLeg)] = 275.0;
+  std::array<SegmentEstimate, kNumSegments> segs{};
+  for (int i = 0; i < kNumSegments; ++i) segs[i].angle_deg = a[i];
+  for (Segment s : {Segment::kLeftLowerLeg, Segment::kRightLowerLeg}) {
+    segs[Index(s)].foreshortening = 0.8;
+  }
+  const Pose2d truth = ComposePose2d({200.0, 40.0 + 300.0 * 77.0 / 175.0}, 300.0, segs, 1.0, 0.5);
+  ImageGray8 mask(400, 420);
+  DrawPose2dModel(truth, 0.5, &mask);
+  Fit2dOptions off;
+  off.refine_translation_px = 0.0;
+  const StatusOr<Pose2d> fixed = FitPose2d(mask, off);
+  const StatusOr<Pose2d> shifted = FitPose2d(mask, Fit2dOptions{});
+  ASSERT_TRUE(fixed.ok() && shifted.ok());
+  const glm::dvec2 true_pelvis = truth.joints_px[Index(Joint::kPelvis)];
+  const double err_fixed = glm::length(fixed->joints_px[Index(Joint::kPelvis)] - true_pelvis);
+  const double err_shifted = glm::length(shifted->joints_px[Index(Joint::kPelvis)] - true_pelvis);
+  EXPECT_LT(err_shifted, err_fixed);
+  EXPECT_GE(shifted->score, fixed->score - 1e-9);
+}
+
 TEST(FitPose2d, FlatWideBlobIsRejected) {
   ImageGray8 m(300, 20);
   for (int x = 5; x < 295; ++x) m.at(x, 10) = 255;
@@ -210,6 +240,9 @@ TEST(Fit2dOptions, InvalidValuesNameTheField) {
   o = Fit2dOptions{};
   o.torso_depth_ratio = 0.0;
   EXPECT_NE(o.Validate().message().find("fit2d.torso_depth_ratio"), std::string::npos);
+  o = Fit2dOptions{};
+  o.refine_translation_px = -1.0;
+  EXPECT_NE(o.Validate().message().find("fit2d.refine_translation_px"), std::string::npos);
   o = Fit2dOptions{};
   o.min_corner_distance = 0;
   EXPECT_NE(o.Validate().message().find("fit2d.min_corner_distance"), std::string::npos);
