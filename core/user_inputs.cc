@@ -145,6 +145,15 @@ EffectiveInputs UserInputs::At(int frame) const {
   return out;
 }
 
+std::optional<BodyOrientation> UserInputs::OrientationAt(int frame) const {
+  std::optional<BodyOrientation> out;
+  for (const KeyframeInput& e : entries_) {
+    if (e.frame > frame) break;
+    if (e.orientation) out = e.orientation;
+  }
+  return out;
+}
+
 int UserInputs::CountInputs() const {
   int n = 0;
   for (const KeyframeInput& e : entries_) n += e.CountInputs();

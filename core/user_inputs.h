@@ -68,6 +68,9 @@ class UserInputs {
   const std::vector<KeyframeInput>& entries() const { return entries_; }
   // Values in effect at `frame`: the last stated orientation/direction at or before it.
   EffectiveInputs At(int frame) const;
+  // The orientation last stated at or before `frame`; none when none was stated yet (At() then
+  // reports the default class, which the 2D fit must not take for a statement).
+  std::optional<BodyOrientation> OrientationAt(int frame) const;
   int CountInputs() const;
 
   // YAML I/O. Parse errors name the file, line and key, e.g.

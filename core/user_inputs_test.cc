@@ -68,6 +68,26 @@ TEST(UserInputs, DefaultsBeforeAnythingIsStated) {
   EXPECT_EQ(in.At(10).orientation, BodyOrientation::kBackwardRight);
 }
 
+TEST(UserInputs, OrientationAtIsNoneUntilStatedThenCarriedForward) {
+  UserInputs in;
+  KeyframeInput e;
+  e.frame = 10;
+  e.orientation = BodyOrientation::kLeft;
+  in.Add(e);
+  KeyframeInput directions_only;
+  directions_only.frame = 20;
+  directions_only.direction[Index(Segment::kTorso)] = DepthDirection::kAway;
+  in.Add(directions_only);
+  e.frame = 30;
+  e.orientation = BodyOrientation::kForwardRight;
+  in.Add(e);
+  EXPECT_FALSE(in.OrientationAt(9).has_value());  // At(9) would report the default class
+  EXPECT_EQ(in.OrientationAt(10), BodyOrientation::kLeft);
+  EXPECT_EQ(in.OrientationAt(25), BodyOrientation::kLeft);
+  EXPECT_EQ(in.OrientationAt(30), BodyOrientation::kForwardRight);
+  EXPECT_EQ(in.OrientationAt(1000), BodyOrientation::kForwardRight);
+}
+
 TEST(UserInputs, AddingTheSameFrameTwiceMergesLaterWins) {
   UserInputs in;
   KeyframeInput a;

@@ -227,6 +227,44 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
   SimulatedUserOptions user;
   user.foreshortening_threshold = config.user.foreshortening_threshold;
   user.occlusion_tolerance = config.user.occlusion_tolerance;
+  // The user's orientation and direction statements depend only on the truth at the key frames.
+  InputCounts statement_counts;
+  SILMOCAP_ASSIGN_OR_RETURN(UserInputs statements,
+                            SimulateUserWithoutCorrections(truth, key_frames, user,
+                                                           &statement_counts));
+  // With Fit2dOptions::orientation_prior the 2D fit uses the orientation the user states, which
+  // needs the key frames, which need a 2D pass: so the 2D pass runs again with the statements
+  // (the key frames and the silhouette scores stay those of the first pass; the prior changes
+  // only the torso width, never whether a frame has a performer).
+  if (solver.fit2d.orientation_prior) {
+    SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> again,
+                              FrameSource::Open((render_dir / "frames").string()));
+    std::unique_ptr<Progress> bar2;
+    if (options.show_progress) {
+      bar2 = std::make_unique<Progress>("solve " + config.name + " (with orientation)",
+                                        static_cast<int64_t>(truth.size()));
+    }
+    SILMOCAP_ASSIGN_OR_RETURN(
+        std::vector<Frame2d> with_prior,
+        Solve2dSequence(
+            *again, solver,
+            [&bar2](int done) {
+              if (bar2) bar2->Update(done);
+            },
+            {}, &statements));
+    if (bar2) bar2->Finish();
+    if (with_prior.size() != frames2d.size()) {
+      return DataLoss("render {}: the second 2D pass read {} frames, the first {}",
+                      render_dir.string(), with_prior.size(), frames2d.size());
+    }
+    for (size_t i = 0; i < with_prior.size(); ++i) {
+      if (with_prior[i].status != frames2d[i].status) {
+        return Internal("render {}: frame {} is '{}' in the first 2D pass, '{}' in the second",
+                        render_dir.string(), i, frames2d[i].status, with_prior[i].status);
+      }
+    }
+    frames2d = std::move(with_prior);
+  }
   MetricsOptions metrics_options;
   metrics_options.foreshortening_threshold = config.user.foreshortening_threshold;
 
@@ -238,9 +276,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
   // ours_auto: orientation + directions only (Sec. 3.4), automatic 2D joints everywhere.
   {
     auto t0 = std::chrono::steady_clock::now();
-    SILMOCAP_ASSIGN_OR_RETURN(UserInputs inputs,
-                              SimulateUserWithoutCorrections(truth, key_frames, user,
-                                                             &methods[0].counts));
+    UserInputs inputs = statements;
+    methods[0].counts = statement_counts;
     SILMOCAP_ASSIGN_OR_RETURN(methods[0].solved,
                               Lift3dSequence(frames2d, keyframe_indices, inputs, solver));
     methods[0].inputs = std::move(inputs);

@@ -59,7 +59,10 @@ Status RunSolve(const SolveArgs& args) {
   std::vector<Frame2d> frames;
   {
     Progress progress("solve 2D", 0);
-    SILMOCAP_ASSIGN_OR_RETURN(frames, Solve2dSequence(*source, options, [&](int done) { progress.Update(done); }));
+    // The user's orientation statements are the 2D fit's prior (Fit2dOptions::orientation_prior).
+    SILMOCAP_ASSIGN_OR_RETURN(
+        frames, Solve2dSequence(*source, options, [&](int done) { progress.Update(done); }, {},
+                                &inputs));
     progress.Finish();
   }
   std::vector<int> keys = SelectKeyframes(frames, options.keyframes);

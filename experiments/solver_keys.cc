@@ -104,6 +104,7 @@ const std::vector<Key>& Keys() {
     k.push_back(IntKey("fit2d.refine_passes", SILMOCAP_FIELD(fit2d.refine_passes)));
     k.push_back(DoubleKey("fit2d.refine_step_deg", SILMOCAP_FIELD(fit2d.refine_step_deg)));
     k.push_back(DoubleKey("fit2d.refine_translation_px", SILMOCAP_FIELD(fit2d.refine_translation_px)));
+    k.push_back(BoolKey("fit2d.orientation_prior", SILMOCAP_FIELD(fit2d.orientation_prior)));
     k.push_back(BoolKey("fit2d.torso_width_from_rows", SILMOCAP_FIELD(fit2d.torso_width_from_rows)));
     // The lift's body is Table 1 scaled to a height (the paper assumes Table 1's proportions).
     k.push_back({"lift3d.body_height_m",

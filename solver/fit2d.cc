@@ -166,8 +166,9 @@ Bbox MaskBbox(const ImageGray8& mask) {
 // The fit's working state in normalised pixels.
 class Fitter {
  public:
-  Fitter(const BitMask& sil, const Fit2dOptions& o, double top_y, double height_px)
-      : sil_(sil), o_(o), scorer_(sil, o.use_bitpacked), top_y_(top_y), h_(height_px),
+  Fitter(const BitMask& sil, const Fit2dOptions& o, const Fit2dPrior& prior, double top_y,
+         double height_px)
+      : sil_(sil), o_(o), prior_(prior), scorer_(sil, o.use_bitpacked), top_y_(top_y), h_(height_px),
         body_(Table1Body(kModelHeightM, o.torso_depth_ratio)), s_(height_px / kModelHeightM) {
     for (auto& e : seg_) e = SegmentEstimate{};
     seg_[Index(Segment::kTorso)].angle_deg = 90.0;
@@ -237,6 +238,7 @@ class Fitter {
 
   const BitMask& sil_;
   const Fit2dOptions& o_;
+  const Fit2dPrior prior_;
   Scorer scorer_;
   double top_y_, h_;
   BodyDimensions body_;
@@ -556,12 +558,19 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
       return scorer_.Score(Rects(Compose(), {Segment::kTorso, Segment::kHead}));
     };
     const double width_px = body_.diameter(Segment::kTorso) * s_;
-    width_ratio_ = SearchRatio(RatioOpts(width_px), score).best_value;
-    scorer_.SetFragment({});
-    if (o_.torso_width_from_rows) {
-      const double rows_ratio = TorsoRowsWidthRatio(width_px);
-      if (rows_ratio > 0.0) width_ratio_ = std::min(width_ratio_, rows_ratio);
+    const std::optional<BodyOrientation> o =
+        o_.orientation_prior ? prior_.orientation : std::nullopt;
+    if (o && (*o == BodyOrientation::kLeft || *o == BodyOrientation::kRight)) {
+      // Fit2dOptions::orientation_prior: the user says the performer is seen from the side.
+      width_ratio_ = o_.torso_depth_ratio;
+    } else {
+      width_ratio_ = SearchRatio(RatioOpts(width_px), score).best_value;
+      if (o_.torso_width_from_rows) {
+        const double rows_ratio = TorsoRowsWidthRatio(width_px);
+        if (rows_ratio > 0.0) width_ratio_ = std::min(width_ratio_, rows_ratio);
+      }
     }
+    scorer_.SetFragment({});
   }
   // Head angle (Algorithm 1, neck limits) and foreshortening, the torso static.
   Freeze({Segment::kTorso});
@@ -693,6 +702,11 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options) 
 
 StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
                            Fit2dSummary* summary) {
+  return FitPose2d(mask, options, summary, nullptr);
+}
+
+StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
+                           Fit2dSummary* summary, const Fit2dPrior* prior) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   if (mask.width <= 0 || mask.height <= 0 ||
       mask.pixels.size() != static_cast<size_t>(mask.width) * mask.height) {
@@ -730,7 +744,7 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
     }
   }
 
-  Fitter fitter(sil, options, pad, h_n);
+  Fitter fitter(sil, options, prior != nullptr ? *prior : Fit2dPrior{}, pad, h_n);
   Pose2d p = fitter.Run(summary);
 
   // Back to image coordinates (continuous, pixel centres at +0.5 as in core/camera.h).

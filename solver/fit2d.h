@@ -3,11 +3,13 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include <glm/vec2.hpp>
 
 #include "core/body_model.h"
 #include "core/image.h"
+#include "core/orientation.h"
 #include "core/pose2d.h"
 #include "core/status.h"
 
@@ -61,7 +63,26 @@ struct Fit2dOptions {
   // (default: on paper_walk it cut the simulated user's joint corrections 178 -> 162 but raised
   // MPJAE 14.0 -> 17.3 degrees, so it stays an option for sweeps).
   bool torso_width_from_rows = false;
+  // Beyond the paper: when the user's body orientation for the frame (Fit2dPrior) is one of the
+  // two profile classes, the torso width ratio is the class centre's (torso_depth_ratio: seen
+  // from the side) instead of Algorithm 6's. Why: in profile an arm swinging in front of or
+  // behind the torso makes Algorithm 6 read the torso as nearly frontal (0.92 where the truth is
+  // 0.5), which spreads the shoulders and hips by ~15 px; across the profile class the width
+  // changes by only 20%, too little to resolve, and EstimateTorsoYaw cannot use it there anyway
+  // (90 - a and 90 + a look alike). Other classes keep Algorithm 6 (restricting its search to
+  // the class's widths measured slightly worse). Off by default: it cuts the simulated user's
+  // inputs (paper_walk 190 -> 168, paper_dance 348 -> 339; gate clips 80 -> 67 / 71) and the 2D
+  // error, but the arm fit, pivoting on the shoulders now on the torso axis, sometimes reverses
+  // an upper arm: ours_auto MPJAE paper_walk 35.5 -> 32.9, paper_dance 45.2 -> 47.0 and on the
+  // gate's noisy walk 31.8 -> 41.3 deg (right upper arm 57 -> 109), which fails the gate.
+  bool orientation_prior = false;
   Status Validate() const;
+};
+
+// What the user has told the solver about the frame before the 2D fit (Sec. 3.4: the body
+// orientation is a user input).
+struct Fit2dPrior {
+  std::optional<BodyOrientation> orientation;
 };
 
 // A summary of one fit (for benchmarks, tests and diagnostics).
@@ -78,6 +99,9 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options);
 // As above, also filling `summary` (may be null).
 StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
                            Fit2dSummary* summary);
+// As above, with what the user has said about the frame (`prior` may be null).
+StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
+                           Fit2dSummary* summary, const Fit2dPrior* prior);
 
 // Draws the rectangles of the 2D model for `pose` (image coordinates) into `canvas` (value 255),
 // with Table 1 diameters at the scale pose.height_px / model height (Sec. 3.3). For tests,

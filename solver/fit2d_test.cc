@@ -182,6 +182,47 @@ TEST(FitPose2d, TorsoWidthFromRowsMeasuresATurnedTorso) {
             std::abs(alg6_only->torso_width_ratio - 0.5) + 1e-9);
 }
 
+TEST(FitPose2d, ProfileOrientationPriorPutsTheShouldersOnTheTorsoAxis) {
+  // The turned torso of TorsoWidthFromRowsMeasuresATurnedTorso (a profile view), arms close in
+  // front of and behind it: Algorithm 6 reads it as nearly frontal. Told the performer is seen
+  // from the side, the fit uses the profile width, so the shoulders and hips sit on the torso axis.
+  std::array<double, kNumSegments> a = ArmsOutLegsApart();
+  a[Index(Segment::kLeftUpperArm)] = 255.0;
+  a[Index(Segment::kLeftLowerArm)] = 250.0;
+  a[Index(Segment::kRightUpperArm)] = 285.0;
+  a[Index(Segment::kRightLowerArm)] = 290.0;
+  std::array<SegmentEstimate, kNumSegments> segs{};
+  for (int i = 0; i < kNumSegments; ++i) segs[i].angle_deg = a[i];
+  const Pose2d truth = ComposePose2d({200.0, 40.0 + 300.0 * 77.0 / 175.0}, 300.0, segs, 0.5, 0.5);
+  ImageGray8 mask(400, 400);
+  DrawPose2dModel(truth, 0.5, &mask);
+  Fit2dPrior side;
+  side.orientation = BodyOrientation::kLeft;
+  Fit2dOptions on;
+  on.orientation_prior = true;
+  const StatusOr<Pose2d> with_prior = FitPose2d(mask, on, nullptr, &side);
+  const StatusOr<Pose2d> without = FitPose2d(mask, Fit2dOptions{}, nullptr, nullptr);
+  Fit2dOptions off;
+  off.orientation_prior = false;
+  const StatusOr<Pose2d> ignored = FitPose2d(mask, off, nullptr, &side);
+  ASSERT_TRUE(with_prior.ok() && without.ok() && ignored.ok());
+  EXPECT_DOUBLE_EQ(with_prior->torso_width_ratio, 0.5);
+  EXPECT_GT(without->torso_width_ratio, 0.7);  // the bias the prior removes
+  EXPECT_EQ(ignored->joints_px, without->joints_px);
+  auto spread = [](const Pose2d& p, Joint l, Joint r) {
+    return glm::length(p.joints_px[Index(l)] - p.joints_px[Index(r)]);
+  };
+  EXPECT_LT(spread(*with_prior, Joint::kLeftShoulder, Joint::kRightShoulder), 1e-6);
+  EXPECT_LT(spread(*with_prior, Joint::kLeftHip, Joint::kRightHip), 1e-6);
+  EXPECT_GT(spread(*without, Joint::kLeftShoulder, Joint::kRightShoulder), 10.0);
+  // A frontal class leaves Algorithm 6 alone.
+  Fit2dPrior front;
+  front.orientation = BodyOrientation::kForwardLeft;
+  const StatusOr<Pose2d> frontal = FitPose2d(mask, on, nullptr, &front);
+  ASSERT_TRUE(frontal.ok());
+  EXPECT_EQ(frontal->joints_px, without->joints_px);
+}
+
 TEST(FitPose2d, TranslationRefinementPlacesAPelvisTheHeightRatiosMisplace) {
   // A stride with foreshortened legs: the silhouette is shorter than the body, so Table 1's
   // ratios of the silhouette's height put the pelvis too high; shifting the whole model on S

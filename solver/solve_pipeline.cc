@@ -58,7 +58,8 @@ Status SolverOptions::Validate() const {
 
 StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source, const SolverOptions& options,
                                                const ProgressCallback& progress,
-                                               const FrameObserver& observer) {
+                                               const FrameObserver& observer,
+                                               const UserInputs* inputs) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   SILMOCAP_ASSIGN_OR_RETURN(Silhouetter sil, StartSilhouettes(source, options));
   std::vector<Frame2d> out;
@@ -78,7 +79,9 @@ StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source, const Solver
     if (!s.performer_found) {
       result.status = "no_performer";
     } else {
-      StatusOr<Pose2d> pose = FitPose2d(s.mask, options.fit2d);
+      Fit2dPrior prior;
+      if (inputs != nullptr) prior.orientation = inputs->OrientationAt(index);
+      StatusOr<Pose2d> pose = FitPose2d(s.mask, options.fit2d, nullptr, &prior);
       if (pose.ok()) {
         result.pose = *pose;
       } else if (pose.status().code() == StatusCode::kFailedPrecondition) {

@@ -164,6 +164,33 @@ TEST(HarnessRun, FramesWithoutAPerformerAreScoredAsMisses) {
   EXPECT_LT(s->Get("methods.ours.silhouette_iou.mean"), 1.0);
 }
 
+TEST(HarnessRun, OrientationPriorFitsAgainWithTheUsersOrientation) {
+  // solver.fit2d.orientation_prior: the 2D pass runs again with the simulated user's orientation
+  // statements. On this profile clip the shoulders then sit on the torso axis, as in the truth,
+  // so the user corrects fewer joints (measured: 51 -> 48); the statements themselves are the same.
+  ExperimentConfig with_prior = ShortWalk();
+  ASSERT_TRUE(ApplyOverrides(&with_prior, {"solver.fit2d.orientation_prior=true"}).ok());
+  const fs::path a = Scratch("prior_off");
+  const fs::path b = Scratch("prior_on");
+  for (const auto& [config, out] : {std::pair{ShortWalk(), a}, std::pair{with_prior, b}}) {
+    RunOptions options;
+    options.out_dir = out.string();
+    options.cache_dir = Cache();
+    options.show_progress = false;
+    StatusOr<RunResult> r = RunExperiment(config, options);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+  }
+  StatusOr<RunSummary> off = ReadRunSummary(a.string());
+  StatusOr<RunSummary> on = ReadRunSummary(b.string());
+  ASSERT_TRUE(off.ok() && on.ok());
+  EXPECT_LT(on->Get("methods.ours.inputs_breakdown.joints"),
+            off->Get("methods.ours.inputs_breakdown.joints"));
+  EXPECT_EQ(on->Get("methods.ours.inputs_breakdown.orientation"),
+            off->Get("methods.ours.inputs_breakdown.orientation"));
+  EXPECT_EQ(on->Get("methods.ours.inputs_breakdown.directions"),
+            off->Get("methods.ours.inputs_breakdown.directions"));
+}
+
 TEST(HarnessRun, TwoRunsAreIdenticalApartFromTimings) {
   const fs::path a = Scratch("det_a");
   const fs::path b = Scratch("det_b");
