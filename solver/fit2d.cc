@@ -235,6 +235,7 @@ class Fitter {
   void FitLegs(Fit2dSummary* summary);
   void Refine();
   void RefineTranslation(double step);
+  void PutProximalJointsOnTheTorsoAxis(Pose2d* pose) const;
 
   const BitMask& sil_;
   const Fit2dOptions& o_;
@@ -440,6 +441,24 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
   }
 }
 
+// Fit2dOptions::orientation_prior in a profile class: seen from the side, the shoulders project
+// onto the neck and the hips onto the pelvis. The fitted elbows and knees stay where the
+// silhouette put them; the upper arms and legs are measured again from the moved joints.
+void Fitter::PutProximalJointsOnTheTorsoAxis(Pose2d* pose) const {
+  auto& j = pose->joints_px;
+  j[Index(Joint::kLeftShoulder)] = j[Index(Joint::kRightShoulder)] = j[Index(Joint::kNeck)];
+  j[Index(Joint::kLeftHip)] = j[Index(Joint::kRightHip)] = j[Index(Joint::kPelvis)];
+  for (Segment seg : {Segment::kLeftUpperArm, Segment::kRightUpperArm, Segment::kLeftUpperLeg,
+                      Segment::kRightUpperLeg}) {
+    const glm::dvec2 v = j[Index(DistalJoint(seg))] - j[Index(ProximalJoint(seg))];
+    SegmentEstimate& e = pose->segments[Index(seg)];
+    if (glm::length(v) > 1e-9) {
+      e.angle_deg = std::fmod(std::atan2(-v.y, v.x) / kDegToRad + 360.0, 360.0);
+    }
+    e.foreshortening = std::min(1.0, glm::length(v) / (body_.length(seg) * s_));
+  }
+}
+
 // Beyond the paper (Fit2dOptions::refine_translation_px): the whole model, limbs attached, tried
 // shifted by +-step along x and along y on the full-model S; the best strict improvement is kept.
 // Why: the torso is placed before any limb is known (x from the rows' midpoints, y from Table
@@ -558,19 +577,12 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
       return scorer_.Score(Rects(Compose(), {Segment::kTorso, Segment::kHead}));
     };
     const double width_px = body_.diameter(Segment::kTorso) * s_;
-    const std::optional<BodyOrientation> o =
-        o_.orientation_prior ? prior_.orientation : std::nullopt;
-    if (o && (*o == BodyOrientation::kLeft || *o == BodyOrientation::kRight)) {
-      // Fit2dOptions::orientation_prior: the user says the performer is seen from the side.
-      width_ratio_ = o_.torso_depth_ratio;
-    } else {
-      width_ratio_ = SearchRatio(RatioOpts(width_px), score).best_value;
-      if (o_.torso_width_from_rows) {
-        const double rows_ratio = TorsoRowsWidthRatio(width_px);
-        if (rows_ratio > 0.0) width_ratio_ = std::min(width_ratio_, rows_ratio);
-      }
-    }
+    width_ratio_ = SearchRatio(RatioOpts(width_px), score).best_value;
     scorer_.SetFragment({});
+    if (o_.torso_width_from_rows) {
+      const double rows_ratio = TorsoRowsWidthRatio(width_px);
+      if (rows_ratio > 0.0) width_ratio_ = std::min(width_ratio_, rows_ratio);
+    }
   }
   // Head angle (Algorithm 1, neck limits) and foreshortening, the torso static.
   Freeze({Segment::kTorso});
@@ -593,6 +605,11 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
   if (o_.refine_passes > 0) Refine();
   Pose2d out = Compose();
   out.score = full_score();
+  if (o_.orientation_prior && prior_.orientation &&
+      (*prior_.orientation == BodyOrientation::kLeft ||
+       *prior_.orientation == BodyOrientation::kRight)) {
+    PutProximalJointsOnTheTorsoAxis(&out);
+  }
   if (summary != nullptr) {
     summary->score_before_refine = before;
     summary->evaluations = scorer_.evaluations();

@@ -64,18 +64,19 @@ struct Fit2dOptions {
   // MPJAE 14.0 -> 17.3 degrees, so it stays an option for sweeps).
   bool torso_width_from_rows = false;
   // Beyond the paper: when the user's body orientation for the frame (Fit2dPrior) is one of the
-  // two profile classes, the torso width ratio is the class centre's (torso_depth_ratio: seen
-  // from the side) instead of Algorithm 6's. Why: in profile an arm swinging in front of or
+  // two profile classes, the shoulders are put on the neck and the hips on the pelvis, where a
+  // side view projects them, after the fit; the fitted elbows and knees stay and the upper arms
+  // and legs are measured again from there. Why: in profile an arm swinging in front of or
   // behind the torso makes Algorithm 6 read the torso as nearly frontal (0.92 where the truth is
-  // 0.5), which spreads the shoulders and hips by ~15 px; across the profile class the width
-  // changes by only 20%, too little to resolve, and EstimateTorsoYaw cannot use it there anyway
-  // (90 - a and 90 + a look alike). Other classes keep Algorithm 6 (restricting its search to
-  // the class's widths measured slightly worse). Off by default: it cuts the simulated user's
-  // inputs (paper_walk 190 -> 168, paper_dance 348 -> 339; gate clips 80 -> 67 / 71) and the 2D
-  // error, but the arm fit, pivoting on the shoulders now on the torso axis, sometimes reverses
-  // an upper arm: ours_auto MPJAE paper_walk 35.5 -> 32.9, paper_dance 45.2 -> 47.0 and on the
-  // gate's noisy walk 31.8 -> 41.3 deg (right upper arm 57 -> 109), which fails the gate.
-  bool orientation_prior = false;
+  // 0.5), which spreads the shoulders and hips by ~15 px on a 320 px performer, more than the
+  // 10% tolerance of the user's corrections. The reported torso_width_ratio stays Algorithm 6's
+  // measurement: the lift reads the yaw from it, and in profile the width cannot tell 90 - a from
+  // 90 + a anyway. Measured (inputs / ours MPJAE / ours_auto MPJAE, off -> on): paper_walk
+  // 190 / 9.24 / 35.5 -> 173 / 9.40 / 35.8; paper_dance 348 / 14.70 / 45.2 -> 344 / 14.70 / 45.2;
+  // gate walks 80 -> 70 and 80 -> 71 inputs. Alternatives measured and dropped: fitting with the
+  // side-view torso width throughout (the arms, pivoting on the axis, sometimes reversed: gate
+  // noisy walk ours_auto 31.8 -> 41.3 deg) and restricting Algorithm 6 to the class's widths.
+  bool orientation_prior = true;
   Status Validate() const;
 };
 

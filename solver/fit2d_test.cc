@@ -184,8 +184,9 @@ TEST(FitPose2d, TorsoWidthFromRowsMeasuresATurnedTorso) {
 
 TEST(FitPose2d, ProfileOrientationPriorPutsTheShouldersOnTheTorsoAxis) {
   // The turned torso of TorsoWidthFromRowsMeasuresATurnedTorso (a profile view), arms close in
-  // front of and behind it: Algorithm 6 reads it as nearly frontal. Told the performer is seen
-  // from the side, the fit uses the profile width, so the shoulders and hips sit on the torso axis.
+  // front of and behind it: Algorithm 6 reads it as nearly frontal, which spreads the shoulders.
+  // Told the performer is seen from the side, the fit puts the shoulders on the neck and the
+  // hips on the pelvis, and keeps everything else it found.
   std::array<double, kNumSegments> a = ArmsOutLegsApart();
   a[Index(Segment::kLeftUpperArm)] = 255.0;
   a[Index(Segment::kLeftLowerArm)] = 250.0;
@@ -198,27 +199,37 @@ TEST(FitPose2d, ProfileOrientationPriorPutsTheShouldersOnTheTorsoAxis) {
   DrawPose2dModel(truth, 0.5, &mask);
   Fit2dPrior side;
   side.orientation = BodyOrientation::kLeft;
-  Fit2dOptions on;
-  on.orientation_prior = true;
-  const StatusOr<Pose2d> with_prior = FitPose2d(mask, on, nullptr, &side);
+  const StatusOr<Pose2d> with_prior = FitPose2d(mask, Fit2dOptions{}, nullptr, &side);
   const StatusOr<Pose2d> without = FitPose2d(mask, Fit2dOptions{}, nullptr, nullptr);
   Fit2dOptions off;
   off.orientation_prior = false;
   const StatusOr<Pose2d> ignored = FitPose2d(mask, off, nullptr, &side);
   ASSERT_TRUE(with_prior.ok() && without.ok() && ignored.ok());
-  EXPECT_DOUBLE_EQ(with_prior->torso_width_ratio, 0.5);
-  EXPECT_GT(without->torso_width_ratio, 0.7);  // the bias the prior removes
   EXPECT_EQ(ignored->joints_px, without->joints_px);
-  auto spread = [](const Pose2d& p, Joint l, Joint r) {
-    return glm::length(p.joints_px[Index(l)] - p.joints_px[Index(r)]);
-  };
-  EXPECT_LT(spread(*with_prior, Joint::kLeftShoulder, Joint::kRightShoulder), 1e-6);
-  EXPECT_LT(spread(*with_prior, Joint::kLeftHip, Joint::kRightHip), 1e-6);
-  EXPECT_GT(spread(*without, Joint::kLeftShoulder, Joint::kRightShoulder), 10.0);
-  // A frontal class leaves Algorithm 6 alone.
+  const auto& jp = with_prior->joints_px;
+  const auto& jw = without->joints_px;
+  // The spread the prior removes (the truth has none: its torso is turned to the side).
+  EXPECT_GT(glm::length(jw[Index(Joint::kLeftShoulder)] - jw[Index(Joint::kRightShoulder)]), 10.0);
+  for (Joint j : {Joint::kLeftShoulder, Joint::kRightShoulder}) {
+    EXPECT_EQ(jp[Index(j)], jp[Index(Joint::kNeck)]);
+    EXPECT_LT(glm::length(jp[Index(j)] - truth.joints_px[Index(j)]), 0.04 * 300.0);
+  }
+  for (Joint j : {Joint::kLeftHip, Joint::kRightHip}) EXPECT_EQ(jp[Index(j)], jp[Index(Joint::kPelvis)]);
+  for (Joint j : {Joint::kHeadTop, Joint::kNeck, Joint::kPelvis, Joint::kLeftElbow, Joint::kRightElbow,
+                  Joint::kLeftWrist, Joint::kRightWrist, Joint::kLeftKnee, Joint::kRightKnee,
+                  Joint::kLeftAnkle, Joint::kRightAnkle}) {
+    EXPECT_EQ(jp[Index(j)], jw[Index(j)]) << JointName(j);
+  }
+  // The upper segments are measured again from the moved joints.
+  const glm::dvec2 upper = jp[Index(Joint::kLeftElbow)] - jp[Index(Joint::kLeftShoulder)];
+  const double model_px = Table1Body(1.0).length(Segment::kLeftUpperArm) * with_prior->height_px;
+  EXPECT_NEAR(with_prior->segments[Index(Segment::kLeftUpperArm)].foreshortening,
+              std::min(1.0, glm::length(upper) / model_px), 1e-9);
+  EXPECT_EQ(with_prior->torso_width_ratio, without->torso_width_ratio);  // still the measurement
+  // A frontal class leaves the fit alone.
   Fit2dPrior front;
   front.orientation = BodyOrientation::kForwardLeft;
-  const StatusOr<Pose2d> frontal = FitPose2d(mask, on, nullptr, &front);
+  const StatusOr<Pose2d> frontal = FitPose2d(mask, Fit2dOptions{}, nullptr, &front);
   ASSERT_TRUE(frontal.ok());
   EXPECT_EQ(frontal->joints_px, without->joints_px);
 }

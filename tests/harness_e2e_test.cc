@@ -165,14 +165,15 @@ TEST(HarnessRun, FramesWithoutAPerformerAreScoredAsMisses) {
 }
 
 TEST(HarnessRun, OrientationPriorFitsAgainWithTheUsersOrientation) {
-  // solver.fit2d.orientation_prior: the 2D pass runs again with the simulated user's orientation
-  // statements. On this profile clip the shoulders then sit on the torso axis, as in the truth,
-  // so the user corrects fewer joints (measured: 51 -> 48); the statements themselves are the same.
-  ExperimentConfig with_prior = ShortWalk();
-  ASSERT_TRUE(ApplyOverrides(&with_prior, {"solver.fit2d.orientation_prior=true"}).ok());
+  // solver.fit2d.orientation_prior (on by default): the 2D pass runs again with the simulated
+  // user's orientation statements. On this profile clip the shoulders and hips then sit on the
+  // torso axis, as in the truth, so the user corrects fewer joints (measured: 51 -> 45); the
+  // statements themselves are the same.
+  ExperimentConfig without_prior = ShortWalk();
+  ASSERT_TRUE(ApplyOverrides(&without_prior, {"solver.fit2d.orientation_prior=false"}).ok());
   const fs::path a = Scratch("prior_off");
   const fs::path b = Scratch("prior_on");
-  for (const auto& [config, out] : {std::pair{ShortWalk(), a}, std::pair{with_prior, b}}) {
+  for (const auto& [config, out] : {std::pair{without_prior, a}, std::pair{ShortWalk(), b}}) {
     RunOptions options;
     options.out_dir = out.string();
     options.cache_dir = Cache();
