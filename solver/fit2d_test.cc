@@ -159,9 +159,9 @@ TEST(FitPose2d, ArmsHiddenInTheTorsoAreFlaggedOccluded) {
   EXPECT_LT(MaxJointError(*fit, d.truth), 0.04 * fit->height_px);
 }
 
-TEST(FitPose2d, TorsoWidthFromRowsMeasuresATurnedTorso) {
-  // A torso turned to half its frontal width (a profile view of the elliptic torso), arms
-  // swinging close in front of and behind it. (Measured: Algorithm 6 alone 0.92, rows 0.52.)
+// A torso turned to half its frontal width (a profile view of the elliptic torso), arms
+// swinging close in front of and behind it.
+Drawn TurnedTorsoArmsClose() {
   std::array<double, kNumSegments> a = ArmsOutLegsApart();
   a[Index(Segment::kLeftUpperArm)] = 255.0;
   a[Index(Segment::kLeftLowerArm)] = 250.0;
@@ -169,9 +169,18 @@ TEST(FitPose2d, TorsoWidthFromRowsMeasuresATurnedTorso) {
   a[Index(Segment::kRightLowerArm)] = 290.0;
   std::array<SegmentEstimate, kNumSegments> segs{};
   for (int i = 0; i < kNumSegments; ++i) segs[i].angle_deg = a[i];
-  const Pose2d truth = ComposePose2d({200.0, 40.0 + 300.0 * 77.0 / 175.0}, 300.0, segs, 0.5, 0.5);
-  ImageGray8 mask(400, 400);
-  DrawPose2dModel(truth, 0.5, &mask);
+  Drawn d;
+  d.truth = ComposePose2d({200.0, 40.0 + 300.0 * 77.0 / 175.0}, 300.0, segs, 0.5, 0.5);
+  d.mask = ImageGray8(400, 400);
+  DrawPose2dModel(d.truth, 0.5, &d.mask);
+  return d;
+}
+
+TEST(FitPose2d, TorsoWidthFromRowsMeasuresATurnedTorso) {
+  // A torso turned to half its frontal width (a profile view of the elliptic torso), arms
+  // swinging close in front of and behind it. (Measured: Algorithm 6 alone 0.92, rows 0.52.)
+  const Drawn drawn = TurnedTorsoArmsClose();
+  const ImageGray8& mask = drawn.mask;
   Fit2dOptions rows;
   rows.torso_width_from_rows = true;
   const StatusOr<Pose2d> with_rows = FitPose2d(mask, rows);
@@ -187,16 +196,9 @@ TEST(FitPose2d, ProfileOrientationPriorPutsTheShouldersOnTheTorsoAxis) {
   // front of and behind it: Algorithm 6 reads it as nearly frontal, which spreads the shoulders.
   // Told the performer is seen from the side, the fit puts the shoulders on the neck and the
   // hips on the pelvis, and keeps everything else it found.
-  std::array<double, kNumSegments> a = ArmsOutLegsApart();
-  a[Index(Segment::kLeftUpperArm)] = 255.0;
-  a[Index(Segment::kLeftLowerArm)] = 250.0;
-  a[Index(Segment::kRightUpperArm)] = 285.0;
-  a[Index(Segment::kRightLowerArm)] = 290.0;
-  std::array<SegmentEstimate, kNumSegments> segs{};
-  for (int i = 0; i < kNumSegments; ++i) segs[i].angle_deg = a[i];
-  const Pose2d truth = ComposePose2d({200.0, 40.0 + 300.0 * 77.0 / 175.0}, 300.0, segs, 0.5, 0.5);
-  ImageGray8 mask(400, 400);
-  DrawPose2dModel(truth, 0.5, &mask);
+  const Drawn drawn = TurnedTorsoArmsClose();
+  const Pose2d& truth = drawn.truth;
+  const ImageGray8& mask = drawn.mask;
   Fit2dPrior side;
   side.orientation = BodyOrientation::kLeft;
   const StatusOr<Pose2d> with_prior = FitPose2d(mask, Fit2dOptions{}, nullptr, &side);

@@ -52,6 +52,17 @@ ExperimentConfig ShortWalk() {
   return *c;
 }
 
+// Runs `config` into `out` (the shared render cache, no progress) and reads its summary.
+StatusOr<RunSummary> RunAndRead(const ExperimentConfig& config, const fs::path& out) {
+  RunOptions options;
+  options.out_dir = out.string();
+  options.cache_dir = Cache();
+  options.show_progress = false;
+  StatusOr<RunResult> r = RunExperiment(config, options);
+  if (!r.ok()) return r.status();
+  return ReadRunSummary(out.string());
+}
+
 // summary.json without the timing fields (any key whose last component starts with "time_").
 nlohmann::json WithoutTimings(nlohmann::json j) {
   if (!j.is_object()) return j;
@@ -134,13 +145,7 @@ TEST(HarnessRun, TaylorBaselineWithExactClicksIsBelowFiveDegrees) {
                                        "solver.lift3d.in_plane_ratio=0.99"})
                   .ok());
   const fs::path out = Scratch("exact");
-  RunOptions options;
-  options.out_dir = out.string();
-  options.cache_dir = Cache();
-  options.show_progress = false;
-  StatusOr<RunResult> r = RunExperiment(config, options);
-  ASSERT_TRUE(r.ok()) << r.status().message();
-  StatusOr<RunSummary> s = ReadRunSummary(out.string());
+  StatusOr<RunSummary> s = RunAndRead(config, out);
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_LT(s->Get("methods.taylor.keyframes.mpjae_deg.mean"), 5.0);
 }
@@ -151,13 +156,7 @@ TEST(HarnessRun, FramesWithoutAPerformerAreScoredAsMisses) {
   ExperimentConfig config = ShortWalk();
   ASSERT_TRUE(ApplyOverrides(&config, {"solver.background.method=mog2"}).ok());
   const fs::path out = Scratch("mog2");
-  RunOptions options;
-  options.out_dir = out.string();
-  options.cache_dir = Cache();
-  options.show_progress = false;
-  StatusOr<RunResult> r = RunExperiment(config, options);
-  ASSERT_TRUE(r.ok()) << r.status().message();
-  StatusOr<RunSummary> s = ReadRunSummary(out.string());
+  StatusOr<RunSummary> s = RunAndRead(config, out);
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_GT(s->Get("methods.ours.no_performer_frames"), 0);
   EXPECT_GT(s->Get("methods.ours.silhouette_iou.mean"), 0.0);
@@ -173,17 +172,10 @@ TEST(HarnessRun, OrientationPriorFitsAgainWithTheUsersOrientation) {
   ASSERT_TRUE(ApplyOverrides(&without_prior, {"solver.fit2d.orientation_prior=false"}).ok());
   const fs::path a = Scratch("prior_off");
   const fs::path b = Scratch("prior_on");
-  for (const auto& [config, out] : {std::pair{without_prior, a}, std::pair{ShortWalk(), b}}) {
-    RunOptions options;
-    options.out_dir = out.string();
-    options.cache_dir = Cache();
-    options.show_progress = false;
-    StatusOr<RunResult> r = RunExperiment(config, options);
-    ASSERT_TRUE(r.ok()) << r.status().message();
-  }
-  StatusOr<RunSummary> off = ReadRunSummary(a.string());
-  StatusOr<RunSummary> on = ReadRunSummary(b.string());
-  ASSERT_TRUE(off.ok() && on.ok());
+  StatusOr<RunSummary> off = RunAndRead(without_prior, a);
+  StatusOr<RunSummary> on = RunAndRead(ShortWalk(), b);
+  ASSERT_TRUE(off.ok()) << off.status().message();
+  ASSERT_TRUE(on.ok()) << on.status().message();
   EXPECT_LT(on->Get("methods.ours.inputs_breakdown.joints"),
             off->Get("methods.ours.inputs_breakdown.joints"));
   EXPECT_EQ(on->Get("methods.ours.inputs_breakdown.orientation"),
