@@ -234,8 +234,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                                                            &statement_counts));
   // With Fit2dOptions::orientation_prior the 2D fit uses the orientation the user states, which
   // needs the key frames, which need a 2D pass: so the 2D pass runs again with the statements
-  // (the key frames and the silhouette scores stay those of the first pass; the prior changes
-  // only the torso width, never whether a frame has a performer).
+  // (the key frames and the silhouette scores stay those of the first pass; the prior moves
+  // the shoulders and hips of profile frames, never whether a frame has a performer).
   if (solver.fit2d.orientation_prior) {
     SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> again,
                               FrameSource::Open((render_dir / "frames").string()));
