@@ -232,38 +232,10 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
   SILMOCAP_ASSIGN_OR_RETURN(UserInputs statements,
                             SimulateUserWithoutCorrections(truth, key_frames, user,
                                                            &statement_counts));
-  // With Fit2dOptions::orientation_prior the 2D fit uses the orientation the user states, which
-  // needs the key frames, which need a 2D pass: so the 2D pass runs again with the statements
-  // (the key frames and the silhouette scores stay those of the first pass; the prior moves
-  // the shoulders and hips of profile frames, never whether a frame has a performer).
-  if (solver.fit2d.orientation_prior) {
-    SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> again,
-                              FrameSource::Open((render_dir / "frames").string()));
-    std::unique_ptr<Progress> bar2;
-    if (options.show_progress) {
-      bar2 = std::make_unique<Progress>("solve " + config.name + " (with orientation)",
-                                        static_cast<int64_t>(truth.size()));
-    }
-    SILMOCAP_ASSIGN_OR_RETURN(
-        std::vector<Frame2d> with_prior,
-        Solve2dSequence(
-            *again, solver,
-            [&bar2](int done) {
-              if (bar2) bar2->Update(done);
-            },
-            {}, &statements));
-    if (bar2) bar2->Finish();
-    if (with_prior.size() != frames2d.size()) {
-      return DataLoss("render {}: the second 2D pass read {} frames, the first {}",
-                      render_dir.string(), with_prior.size(), frames2d.size());
-    }
-    for (size_t i = 0; i < with_prior.size(); ++i) {
-      if (with_prior[i].status != frames2d[i].status) {
-        return Internal("render {}: frame {} is '{}' in the first 2D pass, '{}' in the second",
-                        render_dir.string(), i, frames2d[i].status, with_prior[i].status);
-      }
-    }
-    frames2d = std::move(with_prior);
+  // Fit2dOptions::orientation_prior: the orientation the user states (known only now, after the
+  // key frames) is applied to the finished 2D fits, as Solve2dSequence does for `solve --inputs`.
+  for (Frame2d& f : frames2d) {
+    if (f.status == "ok") ApplyOrientationPrior(statements.OrientationAt(f.frame), solver.fit2d, &f.pose);
   }
   MetricsOptions metrics_options;
   metrics_options.foreshortening_threshold = config.user.foreshortening_threshold;
@@ -295,20 +267,18 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
     std::vector<Pose2d> automatic;
     automatic.reserve(keyframe_indices.size());
     for (int i : keyframe_indices) {
-      StatusOr<Pose2d> sided =
-          frames2d[i].status == "ok"
-              ? PerformerSidedForLift(frames2d[i].pose, methods[0].inputs.At(frames2d[i].frame),
-                                      solver.lift3d)
-              : StatusOr<Pose2d>(InvalidArgument("no automatic pose"));
-      if (sided.ok()) {
-        automatic.push_back(std::move(*sided));
-      } else {
-        // No pose the lift would use (no performer, or a degenerate fit; the lift skips or
-        // fails this key frame): the user is scored on the fit as it is, with the true sides.
-        const FrameTruth& t = truth[i];
-        automatic.push_back(
-            ToPerformerSided(frames2d[i].pose, t.orientation, t.params.torso_yaw_deg()));
+      if (frames2d[i].status == "ok") {
+        StatusOr<Pose2d> sided = PerformerSidedForLift(
+            frames2d[i].pose, statements.At(frames2d[i].frame), solver.lift3d);
+        if (sided.ok()) {
+          automatic.push_back(std::move(*sided));
+          continue;
+        }
       }
+      // No pose the lift would use (no performer, or a degenerate fit; the lift skips or fails
+      // this key frame): the user is scored on the fit as it is, with the true sides.
+      const FrameTruth& t = truth[i];
+      automatic.push_back(ToPerformerSided(frames2d[i].pose, t.orientation, t.params.torso_yaw_deg()));
     }
     SILMOCAP_ASSIGN_OR_RETURN(UserInputs inputs,
                               SimulateUser(truth, key_frames, automatic, true_body, user,

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -166,9 +167,8 @@ Bbox MaskBbox(const ImageGray8& mask) {
 // The fit's working state in normalised pixels.
 class Fitter {
  public:
-  Fitter(const BitMask& sil, const Fit2dOptions& o, const Fit2dPrior& prior, double top_y,
-         double height_px)
-      : sil_(sil), o_(o), prior_(prior), scorer_(sil, o.use_bitpacked), top_y_(top_y), h_(height_px),
+  Fitter(const BitMask& sil, const Fit2dOptions& o, double top_y, double height_px)
+      : sil_(sil), o_(o), scorer_(sil, o.use_bitpacked), top_y_(top_y), h_(height_px),
         body_(Table1Body(kModelHeightM, o.torso_depth_ratio)), s_(height_px / kModelHeightM) {
     for (auto& e : seg_) e = SegmentEstimate{};
     seg_[Index(Segment::kTorso)].angle_deg = 90.0;
@@ -182,6 +182,11 @@ class Fitter {
   double Len(Segment seg) const { return body_.length(seg) * s_; }
   Pose2d Compose() const {
     return ComposePose2d(pelvis_, h_, seg_, width_ratio_, o_.torso_depth_ratio);
+  }
+  std::vector<ModelRect> AllRects(const Pose2d& p) const {
+    std::vector<ModelRect> out;
+    for (int i = 0; i < kNumSegments; ++i) out.push_back(SegmentRect(p, body_, s_, SegmentAt(i)));
+    return out;
   }
   std::vector<ModelRect> Rects(const Pose2d& p, std::initializer_list<Segment> segs) const {
     std::vector<ModelRect> out;
@@ -235,11 +240,9 @@ class Fitter {
   void FitLegs(Fit2dSummary* summary);
   void Refine();
   void RefineTranslation(double step);
-  void PutProximalJointsOnTheTorsoAxis(Pose2d* pose) const;
 
   const BitMask& sil_;
   const Fit2dOptions& o_;
-  const Fit2dPrior prior_;
   Scorer scorer_;
   double top_y_, h_;
   BodyDimensions body_;
@@ -441,24 +444,6 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
   }
 }
 
-// Fit2dOptions::orientation_prior in a profile class: seen from the side, the shoulders project
-// onto the neck and the hips onto the pelvis. The fitted elbows and knees stay where the
-// silhouette put them; the upper arms and legs are measured again from the moved joints.
-void Fitter::PutProximalJointsOnTheTorsoAxis(Pose2d* pose) const {
-  auto& j = pose->joints_px;
-  j[Index(Joint::kLeftShoulder)] = j[Index(Joint::kRightShoulder)] = j[Index(Joint::kNeck)];
-  j[Index(Joint::kLeftHip)] = j[Index(Joint::kRightHip)] = j[Index(Joint::kPelvis)];
-  for (Segment seg : {Segment::kLeftUpperArm, Segment::kRightUpperArm, Segment::kLeftUpperLeg,
-                      Segment::kRightUpperLeg}) {
-    const glm::dvec2 v = j[Index(DistalJoint(seg))] - j[Index(ProximalJoint(seg))];
-    SegmentEstimate& e = pose->segments[Index(seg)];
-    if (glm::length(v) > 1e-9) {
-      e.angle_deg = std::fmod(std::atan2(-v.y, v.x) / kDegToRad + 360.0, 360.0);
-    }
-    e.foreshortening = std::min(1.0, glm::length(v) / (body_.length(seg) * s_));
-  }
-}
-
 // Beyond the paper (Fit2dOptions::refine_translation_px): the whole model, limbs attached, tried
 // shifted by +-step along x and along y on the full-model S; the best strict improvement is kept.
 // Why: the torso is placed before any limb is known (x from the rows' midpoints, y from Table
@@ -466,19 +451,13 @@ void Fitter::PutProximalJointsOnTheTorsoAxis(Pose2d* pose) const {
 // hangs off it; on paper_walk the automatic pelvis sat a median 4 px too high.
 void Fitter::RefineTranslation(double step) {
   scorer_.SetStatic({});
-  auto all_rects = [&]() {
-    const Pose2d q = Compose();
-    std::vector<ModelRect> r;
-    for (int i = 0; i < kNumSegments; ++i) r.push_back(SegmentRect(q, body_, s_, SegmentAt(i)));
-    return r;
-  };
   const glm::dvec2 start = pelvis_;
-  double best = scorer_.Score(all_rects());
+  double best = scorer_.Score(AllRects(Compose()));
   glm::dvec2 best_pelvis = start;
   for (const glm::dvec2 d : {glm::dvec2(-step, 0.0), glm::dvec2(step, 0.0), glm::dvec2(0.0, -step),
                              glm::dvec2(0.0, step)}) {
     pelvis_ = start + d;
-    const double sc = scorer_.Score(all_rects());
+    const double sc = scorer_.Score(AllRects(Compose()));
     if (sc > best) {
       best = sc;
       best_pelvis = pelvis_;
@@ -596,20 +575,12 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
 
   auto full_score = [&]() {
     scorer_.SetStatic({});
-    const Pose2d p = Compose();
-    std::vector<ModelRect> r;
-    for (int i = 0; i < kNumSegments; ++i) r.push_back(SegmentRect(p, body_, s_, SegmentAt(i)));
-    return scorer_.Score(r);
+    return scorer_.Score(AllRects(Compose()));
   };
   const double before = full_score();
   if (o_.refine_passes > 0) Refine();
   Pose2d out = Compose();
   out.score = full_score();
-  if (o_.orientation_prior && prior_.orientation &&
-      (*prior_.orientation == BodyOrientation::kLeft ||
-       *prior_.orientation == BodyOrientation::kRight)) {
-    PutProximalJointsOnTheTorsoAxis(&out);
-  }
   if (summary != nullptr) {
     summary->score_before_refine = before;
     summary->evaluations = scorer_.evaluations();
@@ -717,13 +688,33 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options) 
   return FitPose2d(mask, options, nullptr);
 }
 
-StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
-                           Fit2dSummary* summary) {
-  return FitPose2d(mask, options, summary, nullptr);
+void ApplyOrientationPrior(std::optional<BodyOrientation> orientation, const Fit2dOptions& options,
+                           Pose2d* pose) {
+  if (!options.orientation_prior || !orientation ||
+      (*orientation != BodyOrientation::kLeft && *orientation != BodyOrientation::kRight)) {
+    return;
+  }
+  // Seen from the side, the shoulders project onto the neck and the hips onto the pelvis. The
+  // fitted elbows and knees stay where the silhouette put them; the upper arms and legs are
+  // measured again from the moved joints.
+  const BodyDimensions body = Table1Body(kModelHeightM, options.torso_depth_ratio);
+  const double s = pose->height_px / kModelHeightM;
+  auto& j = pose->joints_px;
+  j[Index(Joint::kLeftShoulder)] = j[Index(Joint::kRightShoulder)] = j[Index(Joint::kNeck)];
+  j[Index(Joint::kLeftHip)] = j[Index(Joint::kRightHip)] = j[Index(Joint::kPelvis)];
+  for (Segment seg : {Segment::kLeftUpperArm, Segment::kRightUpperArm, Segment::kLeftUpperLeg,
+                      Segment::kRightUpperLeg}) {
+    const glm::dvec2 v = j[Index(DistalJoint(seg))] - j[Index(ProximalJoint(seg))];
+    SegmentEstimate& e = pose->segments[Index(seg)];
+    if (glm::length(v) > 1e-9) {
+      e.angle_deg = std::fmod(std::atan2(-v.y, v.x) / kDegToRad + 360.0, 360.0);
+    }
+    e.foreshortening = s > 0.0 ? std::min(1.0, glm::length(v) / (body.length(seg) * s)) : 1.0;
+  }
 }
 
 StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
-                           Fit2dSummary* summary, const Fit2dPrior* prior) {
+                           Fit2dSummary* summary) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   if (mask.width <= 0 || mask.height <= 0 ||
       mask.pixels.size() != static_cast<size_t>(mask.width) * mask.height) {
@@ -761,7 +752,7 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
     }
   }
 
-  Fitter fitter(sil, options, prior != nullptr ? *prior : Fit2dPrior{}, pad, h_n);
+  Fitter fitter(sil, options, pad, h_n);
   Pose2d p = fitter.Run(summary);
 
   // Back to image coordinates (continuous, pixel centres at +0.5 as in core/camera.h).

@@ -63,9 +63,9 @@ struct Fit2dOptions {
   // (default: on paper_walk it cut the simulated user's joint corrections 178 -> 162 but raised
   // MPJAE 14.0 -> 17.3 degrees, so it stays an option for sweeps).
   bool torso_width_from_rows = false;
-  // Beyond the paper: when the user's body orientation for the frame (Fit2dPrior) is one of the
+  // Beyond the paper: when the user's body orientation for the frame is one of the
   // two profile classes, the shoulders are put on the neck and the hips on the pelvis, where a
-  // side view projects them, after the fit; the fitted elbows and knees stay and the upper arms
+  // side view projects them, after the fit (ApplyOrientationPrior); the fitted elbows and knees stay and the upper arms
   // and legs are measured again from there. Why: in profile an arm swinging in front of or
   // behind the torso makes Algorithm 6 read the torso as nearly frontal (0.92 where the truth is
   // 0.5), which spreads the shoulders and hips by ~15 px on a 320 px performer, more than the
@@ -78,12 +78,6 @@ struct Fit2dOptions {
   // noisy walk ours_auto 31.8 -> 41.3 deg) and restricting Algorithm 6 to the class's widths.
   bool orientation_prior = true;
   Status Validate() const;
-};
-
-// What the user has told the solver about the frame before the 2D fit (Sec. 3.4: the body
-// orientation is a user input).
-struct Fit2dPrior {
-  std::optional<BodyOrientation> orientation;
 };
 
 // A summary of one fit (for benchmarks, tests and diagnostics).
@@ -100,9 +94,14 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options);
 // As above, also filling `summary` (may be null).
 StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
                            Fit2dSummary* summary);
-// As above, with what the user has said about the frame (`prior` may be null).
-StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
-                           Fit2dSummary* summary, const Fit2dPrior* prior);
+
+// Fit2dOptions::orientation_prior on a fitted pose: with the user's orientation for the frame
+// (Sec. 3.4: a user input) in one of the two profile classes, puts the shoulders on the neck and
+// the hips on the pelvis and re-measures the upper arms and legs. No-op otherwise (no
+// orientation stated, another class, or the option off). It only post-processes the fit, so it
+// can be applied whenever the orientation becomes known, without fitting again.
+void ApplyOrientationPrior(std::optional<BodyOrientation> orientation, const Fit2dOptions& options,
+                           Pose2d* pose);
 
 // Draws the rectangles of the 2D model for `pose` (image coordinates) into `canvas` (value 255),
 // with Table 1 diameters at the scale pose.height_px / model height (Sec. 3.3). For tests,

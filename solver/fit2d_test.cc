@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -199,13 +200,16 @@ TEST(FitPose2d, ProfileOrientationPriorPutsTheShouldersOnTheTorsoAxis) {
   const Drawn drawn = TurnedTorsoArmsClose();
   const Pose2d& truth = drawn.truth;
   const ImageGray8& mask = drawn.mask;
-  Fit2dPrior side;
-  side.orientation = BodyOrientation::kLeft;
-  const StatusOr<Pose2d> with_prior = FitPose2d(mask, Fit2dOptions{}, nullptr, &side);
-  const StatusOr<Pose2d> without = FitPose2d(mask, Fit2dOptions{}, nullptr, nullptr);
+  auto fit_told = [&](std::optional<BodyOrientation> o, const Fit2dOptions& options) {
+    StatusOr<Pose2d> fit = FitPose2d(mask, options);
+    if (fit.ok()) ApplyOrientationPrior(o, options, &*fit);
+    return fit;
+  };
+  const StatusOr<Pose2d> with_prior = fit_told(BodyOrientation::kLeft, Fit2dOptions{});
+  const StatusOr<Pose2d> without = fit_told(std::nullopt, Fit2dOptions{});
   Fit2dOptions off;
   off.orientation_prior = false;
-  const StatusOr<Pose2d> ignored = FitPose2d(mask, off, nullptr, &side);
+  const StatusOr<Pose2d> ignored = fit_told(BodyOrientation::kLeft, off);
   ASSERT_TRUE(with_prior.ok() && without.ok() && ignored.ok());
   EXPECT_EQ(ignored->joints_px, without->joints_px);
   const auto& jp = with_prior->joints_px;
@@ -229,9 +233,7 @@ TEST(FitPose2d, ProfileOrientationPriorPutsTheShouldersOnTheTorsoAxis) {
               std::min(1.0, glm::length(upper) / model_px), 1e-9);
   EXPECT_EQ(with_prior->torso_width_ratio, without->torso_width_ratio);  // still the measurement
   // A frontal class leaves the fit alone.
-  Fit2dPrior front;
-  front.orientation = BodyOrientation::kForwardLeft;
-  const StatusOr<Pose2d> frontal = FitPose2d(mask, Fit2dOptions{}, nullptr, &front);
+  const StatusOr<Pose2d> frontal = fit_told(BodyOrientation::kForwardLeft, Fit2dOptions{});
   ASSERT_TRUE(frontal.ok());
   EXPECT_EQ(frontal->joints_px, without->joints_px);
 }

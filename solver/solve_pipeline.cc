@@ -79,11 +79,12 @@ StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source, const Solver
     if (!s.performer_found) {
       result.status = "no_performer";
     } else {
-      Fit2dPrior prior;
-      if (inputs != nullptr) prior.orientation = inputs->OrientationAt(index);
-      StatusOr<Pose2d> pose = FitPose2d(s.mask, options.fit2d, nullptr, &prior);
+      StatusOr<Pose2d> pose = FitPose2d(s.mask, options.fit2d);
       if (pose.ok()) {
         result.pose = *pose;
+        if (inputs != nullptr) {
+          ApplyOrientationPrior(inputs->OrientationAt(index), options.fit2d, &result.pose);
+        }
       } else if (pose.status().code() == StatusCode::kFailedPrecondition) {
         result.status = "no_performer";  // the fit found nothing to fit: a per-frame status
       } else {

@@ -54,8 +54,8 @@ using FrameObserver =
 // Streams every frame of `source` through background estimation, silhouette extraction and the
 // 2D fit. Memory: O(warm-up frames + one frame) images, plus the small per-frame 2D results.
 // A frame without a performer gets status "no_performer"; the run goes on. With `inputs`
-// (may be null), the orientation in effect at a frame (UserInputs::OrientationAt) is the fit's
-// prior (Fit2dPrior, Fit2dOptions::orientation_prior).
+// (may be null), the orientation in effect at a frame (UserInputs::OrientationAt) is applied to
+// its fit (ApplyOrientationPrior, Fit2dOptions::orientation_prior).
 StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source, const SolverOptions& options,
                                                const ProgressCallback& progress = {},
                                                const FrameObserver& observer = {},

@@ -163,9 +163,9 @@ TEST(HarnessRun, FramesWithoutAPerformerAreScoredAsMisses) {
   EXPECT_LT(s->Get("methods.ours.silhouette_iou.mean"), 1.0);
 }
 
-TEST(HarnessRun, OrientationPriorFitsAgainWithTheUsersOrientation) {
-  // solver.fit2d.orientation_prior (on by default): the 2D pass runs again with the simulated
-  // user's orientation statements. On this profile clip the shoulders and hips then sit on the
+TEST(HarnessRun, OrientationPriorAppliesTheUsersOrientation) {
+  // solver.fit2d.orientation_prior (on by default): the simulated user's orientation statements
+  // are applied to the 2D fits. On this profile clip the shoulders and hips then sit on the
   // torso axis, as in the truth, so the user corrects fewer joints (measured: 51 -> 45); the
   // statements themselves are the same.
   ExperimentConfig without_prior = ShortWalk();
