@@ -55,7 +55,8 @@ constexpr std::array<SegmentEnds, kNumSegments> kEnds = {{
 
 // Table 1(a) lengths and Table 1(b) diameters, in 1/175 of the height.
 constexpr std::array<double, kNumSegments> kTable1Length = {25, 52, 25, 35, 25, 35, 46, 52, 46, 52};
-constexpr std::array<double, kNumSegments> kTable1Diameter = {20, 40, 10, 10, 10, 10, 20, 20, 20, 20};
+constexpr std::array<double, kNumSegments> kTable1Diameter = {
+    20, 40, 10, 10, 10, 10, 20, 20, 20, 20};
 
 }  // namespace
 
@@ -90,33 +91,55 @@ bool IsRightSide(Segment s) {
 
 Segment MirrorSegment(Segment s) {
   switch (s) {
-    case Segment::kLeftUpperArm: return Segment::kRightUpperArm;
-    case Segment::kLeftLowerArm: return Segment::kRightLowerArm;
-    case Segment::kRightUpperArm: return Segment::kLeftUpperArm;
-    case Segment::kRightLowerArm: return Segment::kLeftLowerArm;
-    case Segment::kLeftUpperLeg: return Segment::kRightUpperLeg;
-    case Segment::kLeftLowerLeg: return Segment::kRightLowerLeg;
-    case Segment::kRightUpperLeg: return Segment::kLeftUpperLeg;
-    case Segment::kRightLowerLeg: return Segment::kLeftLowerLeg;
-    default: return s;
+    case Segment::kLeftUpperArm:
+      return Segment::kRightUpperArm;
+    case Segment::kLeftLowerArm:
+      return Segment::kRightLowerArm;
+    case Segment::kRightUpperArm:
+      return Segment::kLeftUpperArm;
+    case Segment::kRightLowerArm:
+      return Segment::kLeftLowerArm;
+    case Segment::kLeftUpperLeg:
+      return Segment::kRightUpperLeg;
+    case Segment::kLeftLowerLeg:
+      return Segment::kRightLowerLeg;
+    case Segment::kRightUpperLeg:
+      return Segment::kLeftUpperLeg;
+    case Segment::kRightLowerLeg:
+      return Segment::kLeftLowerLeg;
+    default:
+      return s;
   }
 }
 
 Joint MirrorJoint(Joint j) {
   switch (j) {
-    case Joint::kLeftShoulder: return Joint::kRightShoulder;
-    case Joint::kRightShoulder: return Joint::kLeftShoulder;
-    case Joint::kLeftElbow: return Joint::kRightElbow;
-    case Joint::kRightElbow: return Joint::kLeftElbow;
-    case Joint::kLeftWrist: return Joint::kRightWrist;
-    case Joint::kRightWrist: return Joint::kLeftWrist;
-    case Joint::kLeftHip: return Joint::kRightHip;
-    case Joint::kRightHip: return Joint::kLeftHip;
-    case Joint::kLeftKnee: return Joint::kRightKnee;
-    case Joint::kRightKnee: return Joint::kLeftKnee;
-    case Joint::kLeftAnkle: return Joint::kRightAnkle;
-    case Joint::kRightAnkle: return Joint::kLeftAnkle;
-    default: return j;
+    case Joint::kLeftShoulder:
+      return Joint::kRightShoulder;
+    case Joint::kRightShoulder:
+      return Joint::kLeftShoulder;
+    case Joint::kLeftElbow:
+      return Joint::kRightElbow;
+    case Joint::kRightElbow:
+      return Joint::kLeftElbow;
+    case Joint::kLeftWrist:
+      return Joint::kRightWrist;
+    case Joint::kRightWrist:
+      return Joint::kLeftWrist;
+    case Joint::kLeftHip:
+      return Joint::kRightHip;
+    case Joint::kRightHip:
+      return Joint::kLeftHip;
+    case Joint::kLeftKnee:
+      return Joint::kRightKnee;
+    case Joint::kRightKnee:
+      return Joint::kLeftKnee;
+    case Joint::kLeftAnkle:
+      return Joint::kRightAnkle;
+    case Joint::kRightAnkle:
+      return Joint::kLeftAnkle;
+    default:
+      return j;
   }
 }
 
@@ -128,19 +151,20 @@ double BodyDimensions::Height() const {
 Status BodyDimensions::Validate() const {
   for (int i = 0; i < kNumSegments; ++i) {
     if (!(length_m[i] > 0.0) || !std::isfinite(length_m[i])) {
-      return InvalidArgument("body.length[{}] = {}: must be > 0", SegmentName(SegmentAt(i)), length_m[i]);
+      return InvalidArgument(
+          "body.length[{}] = {}: must be > 0", SegmentName(SegmentAt(i)), length_m[i]);
     }
     if (!(diameter_m[i] > 0.0) || !std::isfinite(diameter_m[i])) {
-      return InvalidArgument("body.diameter[{}] = {}: must be > 0", SegmentName(SegmentAt(i)),
-                             diameter_m[i]);
+      return InvalidArgument(
+          "body.diameter[{}] = {}: must be > 0", SegmentName(SegmentAt(i)), diameter_m[i]);
     }
   }
   if (!(torso_depth_ratio > 0.0 && torso_depth_ratio <= 1.0)) {
     return InvalidArgument("body.torso_depth_ratio = {}: must be in (0, 1]", torso_depth_ratio);
   }
   if (!(shoulder_offset_m >= 0.0) || !(hip_offset_m >= 0.0)) {
-    return InvalidArgument("body shoulder/hip offsets ({}, {}): must be >= 0", shoulder_offset_m,
-                           hip_offset_m);
+    return InvalidArgument(
+        "body shoulder/hip offsets ({}, {}): must be >= 0", shoulder_offset_m, hip_offset_m);
   }
   return Status::Ok();
 }
@@ -154,7 +178,8 @@ BodyDimensions Table1Body(double height_m, double torso_depth_ratio) {
   body.torso_depth_ratio = torso_depth_ratio;
   body.shoulder_offset_m =
       0.5 * (body.diameter(Segment::kTorso) - body.diameter(Segment::kLeftUpperArm));
-  body.hip_offset_m = 0.5 * (body.diameter(Segment::kTorso) - body.diameter(Segment::kLeftUpperLeg));
+  body.hip_offset_m =
+      0.5 * (body.diameter(Segment::kTorso) - body.diameter(Segment::kLeftUpperLeg));
   return body;
 }
 

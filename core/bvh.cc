@@ -146,7 +146,8 @@ StatusOr<std::string> ReadJointName(Lexer& lex, const char* keyword, int keyword
   for (Token t = lex.NextOnLine(); !t.eof(); t = lex.NextOnLine()) {
     if (t.text == "{") {
       if (name.empty()) {
-        return lex.Error(t.line, fmt::format("expected a joint name after {}, found '{{'", keyword));
+        return lex.Error(t.line,
+                         fmt::format("expected a joint name after {}, found '{{'", keyword));
       }
       lex.PushBack(t);  // "ROOT Hips {" on one line
       break;
@@ -155,8 +156,8 @@ StatusOr<std::string> ReadJointName(Lexer& lex, const char* keyword, int keyword
     name += t.text;
   }
   if (name.empty()) {
-    return lex.Error(keyword_line, fmt::format("expected a joint name after {}, found end of line",
-                                               keyword));
+    return lex.Error(keyword_line,
+                     fmt::format("expected a joint name after {}, found end of line", keyword));
   }
   return name;
 }
@@ -182,7 +183,8 @@ Status ParseHierarchy(Lexer& lex, BvhClip* clip) {
     BvhJoint& joint = clip->joints[open.joint];
     t = lex.Next();
     if (t.text == "OFFSET") {
-      if (open.has_offset) return lex.Error(t.line, fmt::format("second OFFSET in joint {}", joint.name));
+      if (open.has_offset)
+        return lex.Error(t.line, fmt::format("second OFFSET in joint {}", joint.name));
       SILMOCAP_RETURN_IF_ERROR(ReadVector(lex, "OFFSET", &joint.offset));
       open.has_offset = true;
     } else if (t.text == "CHANNELS") {
@@ -200,26 +202,32 @@ Status ParseHierarchy(Lexer& lex, BvhClip* clip) {
         const std::optional<BvhChannel> ch = ParseBvhChannel(c.text);
         if (!ch) {
           return lex.Expected(
-              fmt::format("a channel name (Xposition, ..., Zrotation; channel {} of {} of joint {})",
-                          i + 1, n, joint.name),
+              fmt::format(
+                  "a channel name (Xposition, ..., Zrotation; channel {} of {} of joint {})",
+                  i + 1,
+                  n,
+                  joint.name),
               c);
         }
         if (std::find(joint.channels.begin(), joint.channels.end(), *ch) != joint.channels.end()) {
-          return lex.Error(c.line, fmt::format("channel {} listed twice in joint {}", c.text, joint.name));
+          return lex.Error(c.line,
+                           fmt::format("channel {} listed twice in joint {}", c.text, joint.name));
         }
         joint.channels.push_back(*ch);
       }
       clip->num_channels += static_cast<int>(n);
       open.has_channels = true;
     } else if (t.text == "JOINT") {
-      if (!open.has_offset) return lex.Expected(fmt::format("OFFSET in joint {} before JOINT", joint.name), t);
+      if (!open.has_offset)
+        return lex.Expected(fmt::format("OFFSET in joint {} before JOINT", joint.name), t);
       if (static_cast<int>(clip->joints.size()) >= kMaxJoints) {
         return lex.Error(t.line, fmt::format("more than {} joints", kMaxJoints));
       }
       SILMOCAP_ASSIGN_OR_RETURN(std::string name, ReadJointName(lex, "JOINT", t.line));
       SILMOCAP_RETURN_IF_ERROR(Expect(lex, "{", fmt::format(" after JOINT {}", name)));
       const int parent = open.joint;  // `open` may dangle after push_back
-      clip->joints.push_back(BvhJoint{std::move(name), parent, {}, {}, clip->num_channels, false, {}});
+      clip->joints.push_back(
+          BvhJoint{std::move(name), parent, {}, {}, clip->num_channels, false, {}});
       stack.push_back({static_cast<int>(clip->joints.size()) - 1});
     } else if (t.text == "End") {
       const Token site = lex.Next();
@@ -246,7 +254,9 @@ Status ParseHierarchy(Lexer& lex, BvhClip* clip) {
 // "Frames: N" and "Frame Time: T". The label may be written with or without a space before the
 // colon and in any letter case; the value may follow the colon without a space ("Frames:994").
 // Returns the text after the colon or an error naming what was expected.
-StatusOr<std::string_view> ReadLabel(Lexer& lex, std::string_view label, std::string_view line,
+StatusOr<std::string_view> ReadLabel(Lexer& lex,
+                                     std::string_view label,
+                                     std::string_view line,
                                      int line_no) {
   std::string squeezed;  // the label part, without blanks, lower case
   size_t colon = line.find(':');
@@ -257,8 +267,10 @@ StatusOr<std::string_view> ReadLabel(Lexer& lex, std::string_view label, std::st
   if (colon == std::string_view::npos || squeezed != label) {
     std::string_view shown = line;
     while (!shown.empty() && IsSpace(shown.back())) shown.remove_suffix(1);
-    return lex.Error(line_no, fmt::format("expected '{}: <value>', found '{}'",
-                                          label == "frames" ? "Frames" : "Frame Time", shown));
+    return lex.Error(line_no,
+                     fmt::format("expected '{}: <value>', found '{}'",
+                                 label == "frames" ? "Frames" : "Frame Time",
+                                 shown));
   }
   std::string_view value = line.substr(colon + 1);
   while (!value.empty() && IsSpace(value.front())) value.remove_prefix(1);
@@ -308,15 +320,20 @@ Status ParseMotion(Lexer& lex, BvhClip* clip) {
     return lex.Error(line_no, fmt::format("expected a frame count >= 0, found '{}'", frames_text));
   }
   if (num_frames > kMaxValues || num_frames * static_cast<long>(clip->num_channels) > kMaxValues) {
-    return lex.Error(line_no, fmt::format("{} frames of {} channels is more than the {} values "
-                                          "supported", num_frames, clip->num_channels, kMaxValues));
+    return lex.Error(line_no,
+                     fmt::format("{} frames of {} channels is more than the {} values "
+                                 "supported",
+                                 num_frames,
+                                 clip->num_channels,
+                                 kMaxValues));
   }
   if (!NextContentLine(lex, &line, &line_no)) {
     return lex.Error(line_no, "expected 'Frame Time: <seconds>', found end of file");
   }
   SILMOCAP_ASSIGN_OR_RETURN(std::string_view time_text, ReadLabel(lex, "frametime", line, line_no));
   if (!ParseDouble(time_text, &clip->frame_time_s) || !(clip->frame_time_s > 0.0)) {
-    return lex.Error(line_no, fmt::format("expected a frame time > 0 (seconds), found '{}'", time_text));
+    return lex.Error(line_no,
+                     fmt::format("expected a frame time > 0 (seconds), found '{}'", time_text));
   }
 
   clip->num_frames = static_cast<int>(num_frames);
@@ -325,8 +342,9 @@ Status ParseMotion(Lexer& lex, BvhClip* clip) {
   double* out = clip->frames.data();
   for (long f = 0; f < num_frames; ++f) {
     if (!NextContentLine(lex, &line, &line_no)) {
-      return lex.Error(line_no, fmt::format("expected {} frames (Frames: {}), found {}", num_frames,
-                                            num_frames, f));
+      return lex.Error(
+          line_no,
+          fmt::format("expected {} frames (Frames: {}), found {}", num_frames, num_frames, f));
     }
     // Split the line into words by hand (hot loop: ~100 values per line, ~1000 lines).
     size_t p = 0;
@@ -341,8 +359,9 @@ Status ParseMotion(Lexer& lex, BvhClip* clip) {
         return lex.Error(line_no, fmt::format("expected {} values in frame {}, found more", nc, f));
       }
       if (!ParseDouble(word, &out[c])) {
-        return lex.Error(line_no, fmt::format("expected a number (frame {}, channel {}), found '{}'",
-                                              f, c + 1, word));
+        return lex.Error(
+            line_no,
+            fmt::format("expected a number (frame {}, channel {}), found '{}'", f, c + 1, word));
       }
       ++c;
       p = q;
@@ -353,8 +372,11 @@ Status ParseMotion(Lexer& lex, BvhClip* clip) {
     out += nc;
   }
   if (NextContentLine(lex, &line, &line_no)) {
-    return lex.Error(line_no, fmt::format("expected end of file after {} frames (Frames: {}), "
-                                          "found more data", num_frames, num_frames));
+    return lex.Error(line_no,
+                     fmt::format("expected end of file after {} frames (Frames: {}), "
+                                 "found more data",
+                                 num_frames,
+                                 num_frames));
   }
   return Status::Ok();
 }
@@ -404,16 +426,22 @@ glm::dmat3 BvhAxisRotation(BvhChannel axis, double angle_deg) {
   glm::dmat3 r(1.0);  // glm is column-major: r[col][row]
   switch (axis) {
     case BvhChannel::kXrotation:
-      r[1][1] = c; r[2][1] = -s;
-      r[1][2] = s; r[2][2] = c;
+      r[1][1] = c;
+      r[2][1] = -s;
+      r[1][2] = s;
+      r[2][2] = c;
       break;
     case BvhChannel::kYrotation:
-      r[0][0] = c; r[2][0] = s;
-      r[0][2] = -s; r[2][2] = c;
+      r[0][0] = c;
+      r[2][0] = s;
+      r[0][2] = -s;
+      r[2][2] = c;
       break;
     case BvhChannel::kZrotation:
-      r[0][0] = c; r[1][0] = -s;
-      r[0][1] = s; r[1][1] = c;
+      r[0][0] = c;
+      r[1][0] = -s;
+      r[0][1] = s;
+      r[1][1] = c;
       break;
     default:
       break;  // position channels do not rotate
@@ -447,8 +475,8 @@ glm::dvec3 BvhEulerFromRotation(const glm::dmat3& r, const std::vector<BvhChanne
     const double a1 = std::atan2(m(k, j), m(j, j));
     const double a2 = std::atan2(-m(k, j), m(j, j));
     auto err = [&](double aa) {
-      const glm::dmat3 q = BvhAxisRotation(order[0], aa / kDeg) *
-                           BvhAxisRotation(order[1], b / kDeg);
+      const glm::dmat3 q =
+          BvhAxisRotation(order[0], aa / kDeg) * BvhAxisRotation(order[1], b / kDeg);
       double s = 0.0;
       for (int col = 0; col < 3; ++col) {
         for (int row = 0; row < 3; ++row) s += std::abs(q[col][row] - r[col][row]);
@@ -464,7 +492,8 @@ glm::dmat3 BvhJointRotation(const BvhJoint& joint, const double* values) {
   glm::dmat3 r(1.0);
   for (size_t c = 0; c < joint.channels.size(); ++c) {
     const BvhChannel ch = joint.channels[c];
-    if (ch == BvhChannel::kXrotation || ch == BvhChannel::kYrotation || ch == BvhChannel::kZrotation) {
+    if (ch == BvhChannel::kXrotation || ch == BvhChannel::kYrotation ||
+        ch == BvhChannel::kZrotation) {
       r = r * BvhAxisRotation(ch, values[c]);  // listed order = order of the matrix product
     }
   }
@@ -485,10 +514,17 @@ BvhLocalPose BvhLocalPoseAt(const BvhClip& clip, int frame) {
       // Position channels are added to the offset (the roots we know have OFFSET 0, where adding
       // and replacing agree).
       switch (joint.channels[c]) {
-        case BvhChannel::kXposition: t.x += v[c]; break;
-        case BvhChannel::kYposition: t.y += v[c]; break;
-        case BvhChannel::kZposition: t.z += v[c]; break;
-        default: break;
+        case BvhChannel::kXposition:
+          t.x += v[c];
+          break;
+        case BvhChannel::kYposition:
+          t.y += v[c];
+          break;
+        case BvhChannel::kZposition:
+          t.z += v[c];
+          break;
+        default:
+          break;
       }
     }
     pose.translation[j] = t;
@@ -536,8 +572,8 @@ BvhGlobalPose BvhForwardKinematics(const BvhClip& clip, const BvhLocalPose& loca
       g.position[j] = g.position[p] + g.rotation[p] * local.translation[j];
       g.rotation[j] = g.rotation[p] * r;
     }
-    g.end_site[j] = joint.has_end_site ? g.position[j] + g.rotation[j] * joint.end_site_offset
-                                       : g.position[j];
+    g.end_site[j] =
+        joint.has_end_site ? g.position[j] + g.rotation[j] * joint.end_site_offset : g.position[j];
   }
   return g;
 }

@@ -2,8 +2,9 @@
 //
 // Supported: any hierarchy with one ROOT, per-joint channel lists in any order (CMU files mix
 // `Zrotation Yrotation Xrotation` and `Zrotation Xrotation Yrotation`), End Sites, LF or CRLF line
-// ends, `#` comment lines, blank lines, tabs or spaces, "Frame Time:" / "FrameTime:" / "Frame time:".
-// Malformed input gives a kDataLoss Status "file:line: expected X, found Y"; the reader never aborts.
+// ends, `#` comment lines, blank lines, tabs or spaces, "Frame Time:" / "FrameTime:" / "Frame
+// time:". Malformed input gives a kDataLoss Status "file:line: expected X, found Y"; the reader
+// never aborts.
 //
 // Conventions. A joint's local transform is T(offset + position channels) * R, where R is the
 // product of its rotation channels in the order listed (`Zrotation Xrotation Yrotation` means

@@ -17,26 +17,26 @@ const std::string kSalsa = std::string(SILMOCAP_SOURCE_DIR) + "/data/mocap/60_01
 
 // A small valid file: a root, one chain with mixed channel orders and an End Site.
 const char* kSmall =
-    "HIERARCHY\n"                                                     // 1
-    "ROOT Hips\n"                                                     // 2
-    "{\n"                                                             // 3
-    "  OFFSET 0 0 0\n"                                                // 4
+    "HIERARCHY\n"                                                                 // 1
+    "ROOT Hips\n"                                                                 // 2
+    "{\n"                                                                         // 3
+    "  OFFSET 0 0 0\n"                                                            // 4
     "  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"  // 5
-    "  JOINT Knee\n"                                                  // 6
-    "  {\n"                                                           // 7
-    "    OFFSET 0 -2 0\n"                                             // 8
-    "    CHANNELS 3 Zrotation Xrotation Yrotation\n"                  // 9
-    "    End Site\n"                                                  // 10
-    "    {\n"                                                         // 11
-    "      OFFSET 0 -3 0\n"                                           // 12
-    "    }\n"                                                         // 13
-    "  }\n"                                                           // 14
-    "}\n"                                                             // 15
-    "MOTION\n"                                                        // 16
-    "Frames: 2\n"                                                     // 17
-    "Frame Time: 0.04\n"                                              // 18
-    "1 2 3 0 0 0 0 0 0\n"                                             // 19
-    "0 0 0 90 0 0 0 90 0\n";                                          // 20
+    "  JOINT Knee\n"                                                              // 6
+    "  {\n"                                                                       // 7
+    "    OFFSET 0 -2 0\n"                                                         // 8
+    "    CHANNELS 3 Zrotation Xrotation Yrotation\n"                              // 9
+    "    End Site\n"                                                              // 10
+    "    {\n"                                                                     // 11
+    "      OFFSET 0 -3 0\n"                                                       // 12
+    "    }\n"                                                                     // 13
+    "  }\n"                                                                       // 14
+    "}\n"                                                                         // 15
+    "MOTION\n"                                                                    // 16
+    "Frames: 2\n"                                                                 // 17
+    "Frame Time: 0.04\n"                                                          // 18
+    "1 2 3 0 0 0 0 0 0\n"                                                         // 19
+    "0 0 0 90 0 0 0 90 0\n";                                                      // 20
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
   const size_t p = s.find(from);
@@ -66,8 +66,8 @@ TEST(ParseBvh, SmallFileStructureAndValues) {
   EXPECT_EQ(clip->joints[1].parent, 0);
   EXPECT_EQ(clip->joints[1].first_channel, 6);
   EXPECT_EQ(clip->joints[1].channels,
-            (std::vector<BvhChannel>{BvhChannel::kZrotation, BvhChannel::kXrotation,
-                                     BvhChannel::kYrotation}));
+            (std::vector<BvhChannel>{
+                BvhChannel::kZrotation, BvhChannel::kXrotation, BvhChannel::kYrotation}));
   EXPECT_TRUE(clip->joints[1].has_end_site);
   EXPECT_DOUBLE_EQ(clip->joints[1].end_site_offset.y, -3.0);
   EXPECT_EQ(clip->num_channels, 9);
@@ -97,8 +97,20 @@ TEST(BvhForwardKinematics, HandComputedSmallFile) {
 }
 
 TEST(BvhJointRotation, ListedOrderIsTheMatrixProductOrder) {
-  BvhJoint zxy{"j", -1, {}, {BvhChannel::kZrotation, BvhChannel::kXrotation, BvhChannel::kYrotation}, 0, false, {}};
-  BvhJoint yxz{"j", -1, {}, {BvhChannel::kYrotation, BvhChannel::kXrotation, BvhChannel::kZrotation}, 0, false, {}};
+  BvhJoint zxy{"j",
+               -1,
+               {},
+               {BvhChannel::kZrotation, BvhChannel::kXrotation, BvhChannel::kYrotation},
+               0,
+               false,
+               {}};
+  BvhJoint yxz{"j",
+               -1,
+               {},
+               {BvhChannel::kYrotation, BvhChannel::kXrotation, BvhChannel::kZrotation},
+               0,
+               false,
+               {}};
   const double v[3] = {30.0, 40.0, 50.0};
   const glm::dmat3 expected = BvhAxisRotation(BvhChannel::kZrotation, 30.0) *
                               BvhAxisRotation(BvhChannel::kXrotation, 40.0) *
@@ -120,16 +132,18 @@ TEST(BvhJointRotation, ListedOrderIsTheMatrixProductOrder) {
 
 TEST(BvhEulerFromRotation, RoundTripsAllOrdersIncludingGimbalLock) {
   using C = BvhChannel;
-  const std::vector<std::vector<C>> orders = {
-      {C::kXrotation, C::kYrotation, C::kZrotation}, {C::kXrotation, C::kZrotation, C::kYrotation},
-      {C::kYrotation, C::kXrotation, C::kZrotation}, {C::kYrotation, C::kZrotation, C::kXrotation},
-      {C::kZrotation, C::kXrotation, C::kYrotation}, {C::kZrotation, C::kYrotation, C::kXrotation}};
+  const std::vector<std::vector<C>> orders = {{C::kXrotation, C::kYrotation, C::kZrotation},
+                                              {C::kXrotation, C::kZrotation, C::kYrotation},
+                                              {C::kYrotation, C::kXrotation, C::kZrotation},
+                                              {C::kYrotation, C::kZrotation, C::kXrotation},
+                                              {C::kZrotation, C::kXrotation, C::kYrotation},
+                                              {C::kZrotation, C::kYrotation, C::kXrotation}};
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-180.0, 180.0);
   for (const auto& order : orders) {
     for (int trial = 0; trial < 60; ++trial) {
       double a = u(rng), b = u(rng) / 2.0, c = u(rng);
-      if (trial == 0) b = 90.0;   // gimbal lock
+      if (trial == 0) b = 90.0;  // gimbal lock
       if (trial == 1) b = -90.0;
       const glm::dmat3 r = BvhAxisRotation(order[0], a) * BvhAxisRotation(order[1], b) *
                            BvhAxisRotation(order[2], c);
@@ -181,7 +195,8 @@ TEST(ParseBvh, FrameTimeSpellings) {
 
 TEST(ParseBvh, MalformedFilesGiveLineNumberedErrors) {
   const std::string s = kSmall;
-  ExpectError(Replace(s, "Zrotation Xrotation Yrotation", "Zrotation Xrotation Wrotation"), 9,
+  ExpectError(Replace(s, "Zrotation Xrotation Yrotation", "Zrotation Xrotation Wrotation"),
+              9,
               "found 'Wrotation'");
   ExpectError(Replace(s, "CHANNELS 3", "CHANNELS 7"), 9, "channel count");
   ExpectError(Replace(s, "OFFSET 0 -2 0", "OFFSET 0 -2 zero"), 8, "found 'zero'");

@@ -16,9 +16,9 @@ namespace {
 // One joint of the written skeleton.
 struct ModelJoint {
   Joint joint;
-  int parent;             // index in kModelJoints, -1 for the root
-  int driven_segment;     // Segment whose direction this joint's rotation sets, -1 for none
-  double rest_dir_y;      // rest direction of that segment: +1 up, -1 down (0 for none)
+  int parent;          // index in kModelJoints, -1 for the root
+  int driven_segment;  // Segment whose direction this joint's rotation sets, -1 for none
+  double rest_dir_y;   // rest direction of that segment: +1 up, -1 down (0 for none)
 };
 
 // Depth-first order, as written; see the header for the layout.
@@ -50,21 +50,36 @@ bool IsLeaf(Joint j) {
 glm::dvec3 RestOffset(Joint j, const BodyDimensions& body) {
   const double t = body.length(Segment::kTorso);
   switch (j) {
-    case Joint::kPelvis: return {0, 0, 0};
-    case Joint::kLeftHip: return {body.hip_offset_m, 0, 0};
-    case Joint::kRightHip: return {-body.hip_offset_m, 0, 0};
-    case Joint::kLeftKnee: return {0, -body.length(Segment::kLeftUpperLeg), 0};
-    case Joint::kRightKnee: return {0, -body.length(Segment::kRightUpperLeg), 0};
-    case Joint::kLeftAnkle: return {0, -body.length(Segment::kLeftLowerLeg), 0};
-    case Joint::kRightAnkle: return {0, -body.length(Segment::kRightLowerLeg), 0};
-    case Joint::kNeck: return {0, t, 0};
-    case Joint::kHeadTop: return {0, body.length(Segment::kHead), 0};
-    case Joint::kLeftShoulder: return {body.shoulder_offset_m, t, 0};
-    case Joint::kRightShoulder: return {-body.shoulder_offset_m, t, 0};
-    case Joint::kLeftElbow: return {0, -body.length(Segment::kLeftUpperArm), 0};
-    case Joint::kRightElbow: return {0, -body.length(Segment::kRightUpperArm), 0};
-    case Joint::kLeftWrist: return {0, -body.length(Segment::kLeftLowerArm), 0};
-    case Joint::kRightWrist: return {0, -body.length(Segment::kRightLowerArm), 0};
+    case Joint::kPelvis:
+      return {0, 0, 0};
+    case Joint::kLeftHip:
+      return {body.hip_offset_m, 0, 0};
+    case Joint::kRightHip:
+      return {-body.hip_offset_m, 0, 0};
+    case Joint::kLeftKnee:
+      return {0, -body.length(Segment::kLeftUpperLeg), 0};
+    case Joint::kRightKnee:
+      return {0, -body.length(Segment::kRightUpperLeg), 0};
+    case Joint::kLeftAnkle:
+      return {0, -body.length(Segment::kLeftLowerLeg), 0};
+    case Joint::kRightAnkle:
+      return {0, -body.length(Segment::kRightLowerLeg), 0};
+    case Joint::kNeck:
+      return {0, t, 0};
+    case Joint::kHeadTop:
+      return {0, body.length(Segment::kHead), 0};
+    case Joint::kLeftShoulder:
+      return {body.shoulder_offset_m, t, 0};
+    case Joint::kRightShoulder:
+      return {-body.shoulder_offset_m, t, 0};
+    case Joint::kLeftElbow:
+      return {0, -body.length(Segment::kLeftUpperArm), 0};
+    case Joint::kRightElbow:
+      return {0, -body.length(Segment::kRightUpperArm), 0};
+    case Joint::kLeftWrist:
+      return {0, -body.length(Segment::kLeftLowerArm), 0};
+    case Joint::kRightWrist:
+      return {0, -body.length(Segment::kRightLowerArm), 0};
   }
   return {0, 0, 0};
 }
@@ -94,22 +109,23 @@ bool Finite(const glm::dvec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-const std::vector<BvhChannel> kZxy = {BvhChannel::kZrotation, BvhChannel::kXrotation,
-                                      BvhChannel::kYrotation};
+const std::vector<BvhChannel> kZxy = {
+    BvhChannel::kZrotation, BvhChannel::kXrotation, BvhChannel::kYrotation};
 
 // Global rotations (world_from_joint) of the 15 written joints for one pose.
 StatusOr<std::array<glm::dmat3, kNumJoints>> JointRotations(const SkeletonPose& pose, int frame) {
   std::array<glm::dmat3, kNumJoints> g{};
   for (int i = 0; i < kNumSegments; ++i) {
     if (!Finite(pose.direction[i]) || glm::length(pose.direction[i]) < 1e-9) {
-      return InvalidArgument("pose {}: direction of {} is zero or not finite", frame,
-                             SegmentName(SegmentAt(i)));
+      return InvalidArgument(
+          "pose {}: direction of {} is zero or not finite", frame, SegmentName(SegmentAt(i)));
     }
   }
   const glm::dvec3 up = glm::normalize(pose.direction[Index(Segment::kTorso)]);
   glm::dvec3 left = pose.torso_left - glm::dot(pose.torso_left, up) * up;
   if (!Finite(left) || glm::length(left) < 1e-9) {
-    return InvalidArgument("pose {}: torso_left is zero, not finite or parallel to the torso", frame);
+    return InvalidArgument("pose {}: torso_left is zero, not finite or parallel to the torso",
+                           frame);
   }
   left = glm::normalize(left);
   // Root frame: x = left, y = torso direction, z = x cross y (the facing direction).
@@ -137,7 +153,8 @@ Status WriteModelBvh(const std::string& path,
                      const BodyDimensions& body,
                      double fps) {
   if (poses.empty()) return InvalidArgument("{}: no poses to write", path);
-  if (!(fps > 0.0) || !std::isfinite(fps)) return InvalidArgument("{}: fps = {}: must be > 0", path, fps);
+  if (!(fps > 0.0) || !std::isfinite(fps))
+    return InvalidArgument("{}: fps = {}: must be > 0", path, fps);
   SILMOCAP_RETURN_IF_ERROR(body.Validate().WithContext(path));
 
   // Hierarchy. Depth-first order of kModelJoints lets us close braces by walking parent links.
@@ -155,23 +172,34 @@ Status WriteModelBvh(const std::string& path,
     const ModelJoint& mj = kModelJoints[i];
     while (!open.empty() && open.back() != mj.parent) close();
     const std::string indent(open.size() * 2, ' ');
-    fmt::format_to(std::back_inserter(text), "{}{} {}\n{}{{\n{}  OFFSET {}\n", indent,
-                   mj.parent < 0 ? "ROOT" : "JOINT", JointName(mj.joint), indent, indent,
+    fmt::format_to(std::back_inserter(text),
+                   "{}{} {}\n{}{{\n{}  OFFSET {}\n",
+                   indent,
+                   mj.parent < 0 ? "ROOT" : "JOINT",
+                   JointName(mj.joint),
+                   indent,
+                   indent,
                    Vec(RestOffset(mj.joint, body)));
-    fmt::format_to(std::back_inserter(text), "{}  CHANNELS {}\n", indent,
+    fmt::format_to(std::back_inserter(text),
+                   "{}  CHANNELS {}\n",
+                   indent,
                    mj.parent < 0 ? "6 Xposition Yposition Zposition Zrotation Xrotation Yrotation"
                                  : "3 Zrotation Xrotation Yrotation");
     if (IsLeaf(mj.joint)) {
       // Continue the segment: the leaf's rest bone has the direction of its parent's bone.
       const double dir_y = kModelJoints[mj.parent].rest_dir_y;
-      fmt::format_to(std::back_inserter(text), "{0}  End Site\n{0}  {{\n{0}    OFFSET {1}\n{0}  }}\n",
-                     indent, Vec(glm::dvec3(0, dir_y * end_site_m, 0)));
+      fmt::format_to(std::back_inserter(text),
+                     "{0}  End Site\n{0}  {{\n{0}    OFFSET {1}\n{0}  }}\n",
+                     indent,
+                     Vec(glm::dvec3(0, dir_y * end_site_m, 0)));
     }
     open.push_back(static_cast<int>(i));
   }
   while (!open.empty()) close();
-  fmt::format_to(std::back_inserter(text), "MOTION\nFrames: {}\nFrame Time: {:.8f}\n",
-                 poses.size(), 1.0 / fps);
+  fmt::format_to(std::back_inserter(text),
+                 "MOTION\nFrames: {}\nFrame Time: {:.8f}\n",
+                 poses.size(),
+                 1.0 / fps);
 
   SILMOCAP_ASSIGN_OR_RETURN(auto writer, AtomicFileWriter::Open(path));
   SILMOCAP_RETURN_IF_ERROR(writer->Write(fmt::to_string(text)));
@@ -207,14 +235,17 @@ StatusOr<std::vector<SkeletonPose>> ReadModelBvh(const std::string& path,
         mj.parent < 0 ? "" : std::string(JointName(kModelJoints[mj.parent].joint));
     const std::string actual_parent = parent < 0 ? "" : clip.joints[parent].name;
     if (expected_parent != actual_parent) {
-      return DataLoss("{}: not a model BVH: joint '{}' has parent '{}', expected '{}'", path,
-                      JointName(mj.joint), actual_parent, expected_parent);
+      return DataLoss("{}: not a model BVH: joint '{}' has parent '{}', expected '{}'",
+                      path,
+                      JointName(mj.joint),
+                      actual_parent,
+                      expected_parent);
     }
   }
   if (body != nullptr) {
     auto len = [&](Joint j) { return glm::length(clip.joints[index[Index(j)]].offset); };
-    const double height = len(Joint::kHeadTop) + len(Joint::kNeck) + len(Joint::kLeftKnee) +
-                          len(Joint::kLeftAnkle);
+    const double height =
+        len(Joint::kHeadTop) + len(Joint::kNeck) + len(Joint::kLeftKnee) + len(Joint::kLeftAnkle);
     if (!(height > 0.0)) return DataLoss("{}: model BVH with zero height", path);
     *body = Table1Body(height);
     body->length_m[Index(Segment::kHead)] = len(Joint::kHeadTop);
@@ -241,7 +272,8 @@ StatusOr<std::vector<SkeletonPose>> ReadModelBvh(const std::string& path,
     for (int s = 0; s < kNumSegments; ++s) {
       const glm::dvec3 d = pos(DistalJoint(SegmentAt(s))) - pos(ProximalJoint(SegmentAt(s)));
       if (!(glm::length(d) > 0.0)) {
-        return DataLoss("{}: frame {}: segment {} has zero length", path, f, SegmentName(SegmentAt(s)));
+        return DataLoss(
+            "{}: frame {}: segment {} has zero length", path, f, SegmentName(SegmentAt(s)));
       }
       pose.direction[s] = glm::normalize(d);
     }

@@ -34,9 +34,15 @@ std::vector<SkeletonPose> RandomPoses(int n, uint32_t seed) {
   // Degenerate-looking but valid cases: the rest pose itself and limbs exactly opposite their
   // rest bones (the half-turn branch of the minimal rotation).
   SkeletonPose rest;
-  rest.direction = {glm::dvec3(0, 1, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0),
-                    glm::dvec3(0, -1, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, -1, 0),
-                    glm::dvec3(0, -1, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, -1, 0),
+  rest.direction = {glm::dvec3(0, 1, 0),
+                    glm::dvec3(0, 1, 0),
+                    glm::dvec3(0, -1, 0),
+                    glm::dvec3(0, -1, 0),
+                    glm::dvec3(0, -1, 0),
+                    glm::dvec3(0, -1, 0),
+                    glm::dvec3(0, -1, 0),
+                    glm::dvec3(0, -1, 0),
+                    glm::dvec3(0, -1, 0),
                     glm::dvec3(0, -1, 0)};
   poses.push_back(rest);
   SkeletonPose up = rest;
@@ -118,7 +124,8 @@ TEST(ReadModelBvh, ForeignSkeletonIsAnError) {
       ReadModelBvh(std::string(SILMOCAP_SOURCE_DIR) + "/data/mocap/131_01.bvh", nullptr);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kDataLoss);
-  EXPECT_NE(r.status().message().find("no joint 'pelvis'"), std::string::npos) << r.status().message();
+  EXPECT_NE(r.status().message().find("no joint 'pelvis'"), std::string::npos)
+      << r.status().message();
 }
 
 }  // namespace

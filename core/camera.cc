@@ -35,9 +35,8 @@ double Camera::LocalScale(const glm::dvec3& x) const {
 
 void Camera::Ray(double px, double py, glm::dvec3* origin, glm::dvec3* direction) const {
   if (type == CameraType::kOrthographic) {
-    *origin = glm::dvec3((px - principal_px.x) / scale_px_per_m,
-                         (principal_px.y - py) / scale_px_per_m,
-                         1000.0);
+    *origin = glm::dvec3(
+        (px - principal_px.x) / scale_px_per_m, (principal_px.y - py) / scale_px_per_m, 1000.0);
     *direction = glm::dvec3(0, 0, -1);
     return;
   }
@@ -48,8 +47,8 @@ void Camera::Ray(double px, double py, glm::dvec3* origin, glm::dvec3* direction
 
 Status Camera::Validate() const {
   if (width_px <= 0 || height_px <= 0 || width_px > 16384 || height_px > 16384) {
-    return InvalidArgument("camera size {}x{}: width and height must be in [1, 16384]", width_px,
-                           height_px);
+    return InvalidArgument(
+        "camera size {}x{}: width and height must be in [1, 16384]", width_px, height_px);
   }
   if (type == CameraType::kOrthographic && !(scale_px_per_m > 0.0)) {
     return InvalidArgument("camera.scale_px_per_m = {}: must be > 0", scale_px_per_m);

@@ -55,7 +55,8 @@ TEST(Camera, PerspectiveProjectionAndRayRoundTrip) {
 TEST(Camera, WorldToCameraTransform) {
   Camera cam;
   // 90 degrees about y: world +x -> camera -z (glm column-major: columns are images of the axes).
-  cam.camera_from_world_rotation = glm::dmat3(glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0));
+  cam.camera_from_world_rotation =
+      glm::dmat3(glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0));
   cam.camera_from_world_translation = {0, -1, -3};
   const glm::dvec3 c = cam.CameraFromWorld({1, 1, 0});
   EXPECT_NEAR(c.x, 0.0, 1e-12);

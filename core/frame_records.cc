@@ -34,8 +34,8 @@ Status Need(const json& o, const char* key, const std::string& where) {
   return Status::Ok();
 }
 
-Status ReadNumberArray(const json& a, size_t n, double* out, const std::string& where,
-                       const std::string& key) {
+Status ReadNumberArray(
+    const json& a, size_t n, double* out, const std::string& where, const std::string& key) {
   if (!a.is_array() || a.size() != n) {
     return DataLoss("{}: '{}' must be an array of {} numbers", where, key, n);
   }
@@ -46,11 +46,13 @@ Status ReadNumberArray(const json& a, size_t n, double* out, const std::string& 
   return Status::Ok();
 }
 
-Status ReadJoints2d(const json& o, std::array<glm::dvec2, kNumJoints>* out,
+Status ReadJoints2d(const json& o,
+                    std::array<glm::dvec2, kNumJoints>* out,
                     const std::string& where) {
   for (int i = 0; i < kNumJoints; ++i) {
     const std::string name(JointName(JointAt(i)));
-    if (!o.is_object() || !o.contains(name)) return DataLoss("{}: joints2d lacks '{}'", where, name);
+    if (!o.is_object() || !o.contains(name))
+      return DataLoss("{}: joints2d lacks '{}'", where, name);
     double v[2];
     SILMOCAP_RETURN_IF_ERROR(ReadNumberArray(o[name], 2, v, where, "joints2d." + name));
     (*out)[i] = {v[0], v[1]};
@@ -58,11 +60,13 @@ Status ReadJoints2d(const json& o, std::array<glm::dvec2, kNumJoints>* out,
   return Status::Ok();
 }
 
-Status ReadJoints3d(const json& o, std::array<glm::dvec3, kNumJoints>* out,
+Status ReadJoints3d(const json& o,
+                    std::array<glm::dvec3, kNumJoints>* out,
                     const std::string& where) {
   for (int i = 0; i < kNumJoints; ++i) {
     const std::string name(JointName(JointAt(i)));
-    if (!o.is_object() || !o.contains(name)) return DataLoss("{}: joints3d lacks '{}'", where, name);
+    if (!o.is_object() || !o.contains(name))
+      return DataLoss("{}: joints3d lacks '{}'", where, name);
     double v[3];
     SILMOCAP_RETURN_IF_ERROR(ReadNumberArray(o[name], 3, v, where, "joints3d." + name));
     (*out)[i] = {v[0], v[1], v[2]};
@@ -131,9 +135,8 @@ std::string ToJsonLine(const SolvedFrame& f) {
   json segs = json::object();
   for (int i = 0; i < kNumSegments; ++i) {
     const SegmentEstimate& s = f.segments[i];
-    segs[std::string(SegmentName(SegmentAt(i)))] = {{"angle_deg", s.angle_deg},
-                                                    {"foreshortening", s.foreshortening},
-                                                    {"occluded", s.occluded}};
+    segs[std::string(SegmentName(SegmentAt(i)))] = {
+        {"angle_deg", s.angle_deg}, {"foreshortening", s.foreshortening}, {"occluded", s.occluded}};
   }
   o["segments"] = segs;
   o["fit_score"] = f.fit_score;
@@ -146,18 +149,21 @@ StatusOr<FrameTruth> ParseFrameTruth(const std::string& line, const std::string&
   json o = json::parse(line, nullptr, /*allow_exceptions=*/false);
   if (o.is_discarded()) return DataLoss("{}: not valid JSON", where);
   FrameTruth t;
-  for (const char* key : {"frame", "params", "joints2d", "joints3d", "segments", "orientation", "scale"}) {
+  for (const char* key :
+       {"frame", "params", "joints2d", "joints3d", "segments", "orientation", "scale"}) {
     SILMOCAP_RETURN_IF_ERROR(Need(o, key, where));
   }
   if (!o["frame"].is_number_integer()) return DataLoss("{}: 'frame' must be an integer", where);
   t.frame = o["frame"].get<int>();
-  SILMOCAP_RETURN_IF_ERROR(ReadNumberArray(o["params"], PoseParams::kSize, t.params.v.data(), where, "params"));
+  SILMOCAP_RETURN_IF_ERROR(
+      ReadNumberArray(o["params"], PoseParams::kSize, t.params.v.data(), where, "params"));
   SILMOCAP_RETURN_IF_ERROR(ReadJoints2d(o["joints2d"], &t.joints2d, where));
   SILMOCAP_RETURN_IF_ERROR(ReadJoints3d(o["joints3d"], &t.joints3d, where));
   for (int i = 0; i < kNumSegments; ++i) {
     const std::string name(SegmentName(SegmentAt(i)));
     const json& segs = o["segments"];
-    if (!segs.is_object() || !segs.contains(name)) return DataLoss("{}: segments lacks '{}'", where, name);
+    if (!segs.is_object() || !segs.contains(name))
+      return DataLoss("{}: segments lacks '{}'", where, name);
     const json& s = segs[name];
     for (const char* key : {"angle_deg", "nearer_end", "foreshortening", "visible_fraction"}) {
       SILMOCAP_RETURN_IF_ERROR(Need(s, key, where + " segments." + name));
@@ -197,18 +203,23 @@ StatusOr<SolvedFrame> ParseSolvedFrame(const std::string& line, const std::strin
   f.keyframe = o["keyframe"].get<bool>();
   SILMOCAP_RETURN_IF_ERROR(ReadJoints2d(o["joints2d"], &f.joints2d, where));
   SILMOCAP_RETURN_IF_ERROR(ReadJoints3d(o["joints3d"], &f.joints3d, where));
-  SILMOCAP_RETURN_IF_ERROR(ReadNumberArray(o["params"], PoseParams::kSize, f.params.v.data(), where, "params"));
+  SILMOCAP_RETURN_IF_ERROR(
+      ReadNumberArray(o["params"], PoseParams::kSize, f.params.v.data(), where, "params"));
   if (o.contains("segments") && o["segments"].is_object()) {
     for (int i = 0; i < kNumSegments; ++i) {
       const std::string name(SegmentName(SegmentAt(i)));
       if (!o["segments"].contains(name)) continue;
       const json& s = o["segments"][name];
-      if (s.contains("angle_deg") && s["angle_deg"].is_number()) f.segments[i].angle_deg = s["angle_deg"].get<double>();
-      if (s.contains("foreshortening") && s["foreshortening"].is_number()) f.segments[i].foreshortening = s["foreshortening"].get<double>();
-      if (s.contains("occluded") && s["occluded"].is_boolean()) f.segments[i].occluded = s["occluded"].get<bool>();
+      if (s.contains("angle_deg") && s["angle_deg"].is_number())
+        f.segments[i].angle_deg = s["angle_deg"].get<double>();
+      if (s.contains("foreshortening") && s["foreshortening"].is_number())
+        f.segments[i].foreshortening = s["foreshortening"].get<double>();
+      if (s.contains("occluded") && s["occluded"].is_boolean())
+        f.segments[i].occluded = s["occluded"].get<bool>();
     }
   }
-  if (o.contains("fit_score") && o["fit_score"].is_number()) f.fit_score = o["fit_score"].get<double>();
+  if (o.contains("fit_score") && o["fit_score"].is_number())
+    f.fit_score = o["fit_score"].get<double>();
   if (o.contains("scale") && o["scale"].is_number()) f.scale = o["scale"].get<double>();
   if (o.contains("time_ms") && o["time_ms"].is_number()) f.time_ms = o["time_ms"].get<double>();
   return f;

@@ -27,10 +27,10 @@ std::string_view NearerEndName(NearerEnd e);  // "proximal" | "distal"
 StatusOr<NearerEnd> ParseNearerEnd(std::string_view name);
 
 struct SegmentTruth {
-  double angle_deg = 0.0;        // image-plane angle of the projected segment (core/pose.h)
+  double angle_deg = 0.0;  // image-plane angle of the projected segment (core/pose.h)
   NearerEnd nearer_end = NearerEnd::kProximal;
-  double foreshortening = 1.0;   // projected length / (true length * local scale), in [0, 1]
-  double visible_fraction = 1.0; // visible pixels of the part / pixels of the part drawn alone
+  double foreshortening = 1.0;    // projected length / (true length * local scale), in [0, 1]
+  double visible_fraction = 1.0;  // visible pixels of the part / pixels of the part drawn alone
 };
 
 struct FrameTruth {
@@ -58,9 +58,9 @@ struct SolvedFrame {
   std::array<glm::dvec3, kNumJoints> joints3d{};
   PoseParams params;
   std::array<SegmentEstimate, kNumSegments> segments{};
-  double fit_score = 0.0;   // similarity S of the full model (Eq. 3), 0 when not fitted
-  double scale = 0.0;       // s used for the 3D lift (pixels per metre)
-  double time_ms = 0.0;     // solver time spent on this frame (not part of determinism checks)
+  double fit_score = 0.0;  // similarity S of the full model (Eq. 3), 0 when not fitted
+  double scale = 0.0;      // s used for the 3D lift (pixels per metre)
+  double time_ms = 0.0;    // solver time spent on this frame (not part of determinism checks)
 };
 
 std::string ToJsonLine(const FrameTruth& t);

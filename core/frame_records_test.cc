@@ -98,7 +98,8 @@ TEST(ReadTruthFile, ReadsWholeFileAndNamesTheBadLine) {
   // Line 3 is not JSON; line 2 lacks a key.
   std::string line2 = ToJsonLine(RandomTruth(1, 1));
   line2.replace(line2.find("\"scale\""), 7, "\"scalf\"");
-  ASSERT_TRUE(WriteFileAtomic(path, ToJsonLine(RandomTruth(0, 0)) + "\n" + line2 + "\n{oops\n").ok());
+  ASSERT_TRUE(
+      WriteFileAtomic(path, ToJsonLine(RandomTruth(0, 0)) + "\n" + line2 + "\n{oops\n").ok());
   StatusOr<std::vector<FrameTruth>> bad = ReadTruthFile(path);
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.status().code(), StatusCode::kDataLoss);

@@ -17,7 +17,9 @@ struct ImageRgb8 {
   ImageRgb8() = default;
   ImageRgb8(int w, int h) : width(w), height(h), pixels(static_cast<size_t>(w) * h * 3, 0) {}
   uint8_t* at(int x, int y) { return &pixels[(static_cast<size_t>(y) * width + x) * 3]; }
-  const uint8_t* at(int x, int y) const { return &pixels[(static_cast<size_t>(y) * width + x) * 3]; }
+  const uint8_t* at(int x, int y) const {
+    return &pixels[(static_cast<size_t>(y) * width + x) * 3];
+  }
   bool empty() const { return width == 0 || height == 0; }
 };
 

@@ -13,14 +13,21 @@ namespace silmocap {
 namespace {
 
 // Writes `channels`-channel 8-bit pixels to `path` via a temporary file and rename.
-Status WritePngPixels(const std::string& path, int width, int height, int channels,
+Status WritePngPixels(const std::string& path,
+                      int width,
+                      int height,
+                      int channels,
                       const std::vector<uint8_t>& pixels) {
   if (width <= 0 || height <= 0) {
     return InvalidArgument("{}: cannot write an empty image ({}x{})", path, width, height);
   }
   if (pixels.size() != static_cast<size_t>(width) * height * channels) {
-    return InvalidArgument("{}: image buffer has {} bytes, expected {}x{}x{}", path, pixels.size(),
-                           width, height, channels);
+    return InvalidArgument("{}: image buffer has {} bytes, expected {}x{}x{}",
+                           path,
+                           pixels.size(),
+                           width,
+                           height,
+                           channels);
   }
   const std::string tmp = path + ".tmp";
   // The format comes from the name "png", not from the temporary file's extension.
@@ -70,8 +77,8 @@ StatusOr<RawImage> ReadRaw(const std::string& path) {
   raw.channels = spec.nchannels;
   if (raw.width < 1 || raw.width > kMaxImageSidePx || raw.height < 1 ||
       raw.height > kMaxImageSidePx) {
-    return DataLoss("{}: image size {}x{} outside [1, {}]", path, raw.width, raw.height,
-                    kMaxImageSidePx);
+    return DataLoss(
+        "{}: image size {}x{} outside [1, {}]", path, raw.width, raw.height, kMaxImageSidePx);
   }
   if (raw.channels < 1 || raw.channels > kMaxImageChannels) {
     return DataLoss("{}: {} channels, must be in [1, {}]", path, raw.channels, kMaxImageChannels);

@@ -31,8 +31,10 @@ double WrapDeg180(double deg) {
 
 BodyOrientation OrientationFromYaw(double yaw_deg) {
   const double y = WrapDeg180(yaw_deg);
-  if (y >= 90.0 - kProfileHalfWidth && y <= 90.0 + kProfileHalfWidth) return BodyOrientation::kRight;
-  if (y <= -90.0 + kProfileHalfWidth && y >= -90.0 - kProfileHalfWidth) return BodyOrientation::kLeft;
+  if (y >= 90.0 - kProfileHalfWidth && y <= 90.0 + kProfileHalfWidth)
+    return BodyOrientation::kRight;
+  if (y <= -90.0 + kProfileHalfWidth && y >= -90.0 - kProfileHalfWidth)
+    return BodyOrientation::kLeft;
   if (y >= 0.0 && y < 90.0) return BodyOrientation::kForwardRight;
   if (y > 90.0) return BodyOrientation::kBackwardRight;
   if (y < 0.0 && y > -90.0) return BodyOrientation::kForwardLeft;
@@ -41,12 +43,30 @@ BodyOrientation OrientationFromYaw(double yaw_deg) {
 
 void OrientationYawRange(BodyOrientation o, double* min_deg, double* max_deg) {
   switch (o) {
-    case BodyOrientation::kForwardRight: *min_deg = 0.0; *max_deg = 90.0 - kProfileHalfWidth; break;
-    case BodyOrientation::kRight: *min_deg = 90.0 - kProfileHalfWidth; *max_deg = 90.0 + kProfileHalfWidth; break;
-    case BodyOrientation::kBackwardRight: *min_deg = 90.0 + kProfileHalfWidth; *max_deg = 180.0; break;
-    case BodyOrientation::kBackwardLeft: *min_deg = -180.0; *max_deg = -90.0 - kProfileHalfWidth; break;
-    case BodyOrientation::kLeft: *min_deg = -90.0 - kProfileHalfWidth; *max_deg = -90.0 + kProfileHalfWidth; break;
-    case BodyOrientation::kForwardLeft: *min_deg = -90.0 + kProfileHalfWidth; *max_deg = 0.0; break;
+    case BodyOrientation::kForwardRight:
+      *min_deg = 0.0;
+      *max_deg = 90.0 - kProfileHalfWidth;
+      break;
+    case BodyOrientation::kRight:
+      *min_deg = 90.0 - kProfileHalfWidth;
+      *max_deg = 90.0 + kProfileHalfWidth;
+      break;
+    case BodyOrientation::kBackwardRight:
+      *min_deg = 90.0 + kProfileHalfWidth;
+      *max_deg = 180.0;
+      break;
+    case BodyOrientation::kBackwardLeft:
+      *min_deg = -180.0;
+      *max_deg = -90.0 - kProfileHalfWidth;
+      break;
+    case BodyOrientation::kLeft:
+      *min_deg = -90.0 - kProfileHalfWidth;
+      *max_deg = -90.0 + kProfileHalfWidth;
+      break;
+    case BodyOrientation::kForwardLeft:
+      *min_deg = -90.0 + kProfileHalfWidth;
+      *max_deg = 0.0;
+      break;
   }
 }
 

@@ -116,8 +116,7 @@ glm::dvec3 TorsoLeftFromYaw(const glm::dvec3& torso_dir, double yaw_deg) {
 }
 
 double YawFromTorsoLeft(const glm::dvec3& torso_dir, const glm::dvec3& torso_left) {
-  const glm::dvec3 left0 =
-      RotateFromTo(torso_left, glm::normalize(torso_dir), glm::dvec3(0, 1, 0));
+  const glm::dvec3 left0 = RotateFromTo(torso_left, glm::normalize(torso_dir), glm::dvec3(0, 1, 0));
   return std::atan2(-left0.z, left0.x) / kDeg;
 }
 
@@ -157,7 +156,8 @@ std::array<glm::dvec3, kNumJoints> ForwardKinematics(const SkeletonPose& pose,
   const glm::dvec3 left = glm::normalize(pose.torso_left);
   j[Index(Joint::kPelvis)] = pose.pelvis;
   j[Index(Joint::kNeck)] = pose.pelvis + body.length(Segment::kTorso) * dir(Segment::kTorso);
-  j[Index(Joint::kHeadTop)] = j[Index(Joint::kNeck)] + body.length(Segment::kHead) * dir(Segment::kHead);
+  j[Index(Joint::kHeadTop)] =
+      j[Index(Joint::kNeck)] + body.length(Segment::kHead) * dir(Segment::kHead);
   j[Index(Joint::kLeftShoulder)] = j[Index(Joint::kNeck)] + body.shoulder_offset_m * left;
   j[Index(Joint::kRightShoulder)] = j[Index(Joint::kNeck)] - body.shoulder_offset_m * left;
   j[Index(Joint::kLeftHip)] = pose.pelvis + body.hip_offset_m * left;

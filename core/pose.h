@@ -33,7 +33,11 @@ struct PoseParams {
   std::array<double, kSize> v{};
 
   glm::dvec3 pelvis() const { return {v[0], v[1], v[2]}; }
-  void set_pelvis(const glm::dvec3& p) { v[0] = p.x; v[1] = p.y; v[2] = p.z; }
+  void set_pelvis(const glm::dvec3& p) {
+    v[0] = p.x;
+    v[1] = p.y;
+    v[2] = p.z;
+  }
   double& head_angle_deg() { return v[3]; }
   double head_angle_deg() const { return v[3]; }
   double& torso_angle_deg() { return v[4]; }

@@ -50,15 +50,19 @@ TEST(ForwardKinematics, TPoseMatchesHandComputedJoints) {
   ExpectVecNear(j[Index(Joint::kPelvis)], pelvis, 1e-12, "pelvis");
   ExpectVecNear(j[Index(Joint::kNeck)], pelvis + glm::dvec3(0, 0.52, 0), 1e-12, "neck");
   ExpectVecNear(j[Index(Joint::kHeadTop)], pelvis + glm::dvec3(0, 0.77, 0), 1e-12, "head_top");
-  ExpectVecNear(j[Index(Joint::kLeftShoulder)], pelvis + glm::dvec3(0.15, 0.52, 0), 1e-12, "l shoulder");
-  ExpectVecNear(j[Index(Joint::kRightShoulder)], pelvis + glm::dvec3(-0.15, 0.52, 0), 1e-12, "r shoulder");
+  ExpectVecNear(
+      j[Index(Joint::kLeftShoulder)], pelvis + glm::dvec3(0.15, 0.52, 0), 1e-12, "l shoulder");
+  ExpectVecNear(
+      j[Index(Joint::kRightShoulder)], pelvis + glm::dvec3(-0.15, 0.52, 0), 1e-12, "r shoulder");
   ExpectVecNear(j[Index(Joint::kLeftElbow)], pelvis + glm::dvec3(0.40, 0.52, 0), 1e-12, "l elbow");
   ExpectVecNear(j[Index(Joint::kLeftWrist)], pelvis + glm::dvec3(0.75, 0.52, 0), 1e-12, "l wrist");
-  ExpectVecNear(j[Index(Joint::kRightWrist)], pelvis + glm::dvec3(-0.75, 0.52, 0), 1e-12, "r wrist");
+  ExpectVecNear(
+      j[Index(Joint::kRightWrist)], pelvis + glm::dvec3(-0.75, 0.52, 0), 1e-12, "r wrist");
   ExpectVecNear(j[Index(Joint::kLeftHip)], pelvis + glm::dvec3(0.10, 0, 0), 1e-12, "l hip");
   ExpectVecNear(j[Index(Joint::kLeftKnee)], pelvis + glm::dvec3(0.10, -0.46, 0), 1e-12, "l knee");
   ExpectVecNear(j[Index(Joint::kLeftAnkle)], pelvis + glm::dvec3(0.10, -0.98, 0), 1e-12, "l ankle");
-  ExpectVecNear(j[Index(Joint::kRightAnkle)], pelvis + glm::dvec3(-0.10, -0.98, 0), 1e-12, "r ankle");
+  ExpectVecNear(
+      j[Index(Joint::kRightAnkle)], pelvis + glm::dvec3(-0.10, -0.98, 0), 1e-12, "r ankle");
   // Standing height = head top to ankle.
   EXPECT_NEAR(j[Index(Joint::kHeadTop)].y - j[Index(Joint::kLeftAnkle)].y, body.Height(), 1e-12);
 }
@@ -73,11 +77,13 @@ TEST(ForwardKinematics, ArmAt45DegreesTiltedTowardCamera) {
   const auto j = ForwardKinematics(p, body);
   const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6), h = std::sqrt(0.5);
   const glm::dvec3 shoulder(0.15, 0.52, 0.0);
-  ExpectVecNear(j[Index(Joint::kLeftElbow)], shoulder + 0.25 * glm::dvec3(c * h, c * h, s), 1e-12,
-                "elbow");
+  ExpectVecNear(
+      j[Index(Joint::kLeftElbow)], shoulder + 0.25 * glm::dvec3(c * h, c * h, s), 1e-12, "elbow");
   // The lower arm still hangs down from the elbow.
-  ExpectVecNear(j[Index(Joint::kLeftWrist)], j[Index(Joint::kLeftElbow)] + glm::dvec3(0, -0.35, 0),
-                1e-12, "wrist");
+  ExpectVecNear(j[Index(Joint::kLeftWrist)],
+                j[Index(Joint::kLeftElbow)] + glm::dvec3(0, -0.35, 0),
+                1e-12,
+                "wrist");
   // Distal end nearer the camera (z toward the camera) for positive tilt.
   EXPECT_GT(j[Index(Joint::kLeftElbow)].z, j[Index(Joint::kLeftShoulder)].z);
 }
@@ -156,7 +162,8 @@ TEST(PoseParams, ToSkeletonToParamsRoundTripsRandomPoses) {
     // here, so nothing is dropped) gives the same joints.
     const auto j1 = ForwardKinematics(sk, body);
     const auto j2 = ForwardKinematics(ToSkeleton(back), body);
-    for (int j = 0; j < kNumJoints; ++j) ExpectVecNear(j1[j], j2[j], 1e-9, std::string(JointName(JointAt(j))));
+    for (int j = 0; j < kNumJoints; ++j)
+      ExpectVecNear(j1[j], j2[j], 1e-9, std::string(JointName(JointAt(j))));
   }
 }
 

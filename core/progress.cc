@@ -41,8 +41,14 @@ void Progress::Draw(bool final_line) {
     const double frac = std::min(1.0, static_cast<double>(done_) / static_cast<double>(total_));
     const int filled = static_cast<int>(frac * width);
     const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
-    line = fmt::format("\r{} [{}{}] {}/{} {:.1f}/s ETA {:.0f}s ", label_, std::string(filled, '#'),
-                       std::string(width - filled, '.'), done_, total_, rate, eta);
+    line = fmt::format("\r{} [{}{}] {}/{} {:.1f}/s ETA {:.0f}s ",
+                       label_,
+                       std::string(filled, '#'),
+                       std::string(width - filled, '.'),
+                       done_,
+                       total_,
+                       rate,
+                       eta);
   } else {
     line = fmt::format("\r{} {} done {:.1f}/s ", label_, done_, rate);
   }

@@ -76,7 +76,7 @@ Status Internal(fmt::format_string<Args...> f, Args&&... args) {
 template <typename T>
 class [[nodiscard]] StatusOr {
  public:
-  StatusOr(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  StatusOr(T value) : value_(std::move(value)) {}         // NOLINT: implicit by design
   StatusOr(Status status) : status_(std::move(status)) {  // NOLINT: implicit by design
     if (status_.ok()) status_ = Internal("StatusOr constructed from an OK Status without value");
   }
@@ -101,15 +101,15 @@ class [[nodiscard]] StatusOr {
 }  // namespace silmocap
 
 // Programmer invariants only (never user data): prints file:line and the condition, then aborts.
-#define SILMOCAP_CHECK(condition) \
-  do {                            \
+#define SILMOCAP_CHECK(condition)                                              \
+  do {                                                                         \
     if (!(condition)) ::silmocap::CheckFailed(__FILE__, __LINE__, #condition); \
   } while (false)
 
 // Propagates an error Status from an expression returning Status.
-#define SILMOCAP_RETURN_IF_ERROR(expr)             \
-  do {                                             \
-    ::silmocap::Status silmocap_status_ = (expr);  \
+#define SILMOCAP_RETURN_IF_ERROR(expr)                   \
+  do {                                                   \
+    ::silmocap::Status silmocap_status_ = (expr);        \
     if (!silmocap_status_.ok()) return silmocap_status_; \
   } while (false)
 

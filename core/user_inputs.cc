@@ -13,7 +13,9 @@ namespace silmocap {
 namespace {
 
 // "where:LINE: path: message". yaml-cpp marks are 0-based; users count lines from 1.
-Status YamlError(const std::string& where, const YAML::Node& node, const std::string& path,
+Status YamlError(const std::string& where,
+                 const YAML::Node& node,
+                 const std::string& path,
                  const std::string& message) {
   const YAML::Mark mark = node.Mark();
   std::string location = where;
@@ -23,7 +25,8 @@ Status YamlError(const std::string& where, const YAML::Node& node, const std::st
 
 // A scalar that must be a number. yaml-cpp's as<double>() accepts "nan"/".inf"; reject those
 // because a joint at infinity is never what a user meant.
-StatusOr<double> ParseFiniteDouble(const YAML::Node& node, const std::string& where,
+StatusOr<double> ParseFiniteDouble(const YAML::Node& node,
+                                   const std::string& where,
                                    const std::string& path) {
   if (!node.IsScalar()) return YamlError(where, node, path, "expected a number");
   double value = 0.0;
@@ -33,7 +36,8 @@ StatusOr<double> ParseFiniteDouble(const YAML::Node& node, const std::string& wh
   return value;
 }
 
-StatusOr<KeyframeInput> ParseEntry(const YAML::Node& node, const std::string& where,
+StatusOr<KeyframeInput> ParseEntry(const YAML::Node& node,
+                                   const std::string& where,
                                    const std::string& path) {
   if (!node.IsMap()) return YamlError(where, node, path, "expected a mapping with 'frame'");
   KeyframeInput entry;
@@ -45,8 +49,11 @@ StatusOr<KeyframeInput> ParseEntry(const YAML::Node& node, const std::string& wh
     if (key == "frame") {
       int frame = 0;
       if (!value.IsScalar() || !YAML::convert<int>::decode(value, frame)) {
-        return YamlError(where, value, key_path,
-                         fmt::format("'{}' is not an integer", value.IsScalar() ? value.Scalar() : ""));
+        return YamlError(
+            where,
+            value,
+            key_path,
+            fmt::format("'{}' is not an integer", value.IsScalar() ? value.Scalar() : ""));
       }
       if (frame < 0) {
         return YamlError(where, value, key_path, fmt::format("{} must be >= 0", frame));
@@ -54,12 +61,14 @@ StatusOr<KeyframeInput> ParseEntry(const YAML::Node& node, const std::string& wh
       entry.frame = frame;
       has_frame = true;
     } else if (key == "orientation") {
-      if (!value.IsScalar()) return YamlError(where, value, key_path, "expected an orientation name");
+      if (!value.IsScalar())
+        return YamlError(where, value, key_path, "expected an orientation name");
       StatusOr<BodyOrientation> o = ParseOrientation(value.Scalar());
       if (!o.ok()) return YamlError(where, value, key_path, o.status().message());
       entry.orientation = *o;
     } else if (key == "directions") {
-      if (!value.IsMap()) return YamlError(where, value, key_path, "expected a mapping segment: toward|away");
+      if (!value.IsMap())
+        return YamlError(where, value, key_path, "expected a mapping segment: toward|away");
       for (const auto& d : value) {
         const std::string name = d.first.as<std::string>();
         const std::string d_path = key_path + "." + name;
@@ -67,15 +76,20 @@ StatusOr<KeyframeInput> ParseEntry(const YAML::Node& node, const std::string& wh
         if (!segment) return YamlError(where, d.first, d_path, "unknown segment");
         // The paper's head has one DOF (its image angle) and shares the torso's tilt (Sec. 3.1).
         if (*segment == Segment::kHead) {
-          return YamlError(where, d.first, d_path, "the head has no direction of its own (it follows the torso)");
+          return YamlError(where,
+                           d.first,
+                           d_path,
+                           "the head has no direction of its own (it follows the torso)");
         }
-        if (!d.second.IsScalar()) return YamlError(where, d.second, d_path, "expected toward or away");
+        if (!d.second.IsScalar())
+          return YamlError(where, d.second, d_path, "expected toward or away");
         StatusOr<DepthDirection> dir = ParseDepthDirection(d.second.Scalar());
         if (!dir.ok()) return YamlError(where, d.second, d_path, dir.status().message());
         entry.direction[Index(*segment)] = *dir;
       }
     } else if (key == "joints") {
-      if (!value.IsMap()) return YamlError(where, value, key_path, "expected a mapping joint: [x, y]");
+      if (!value.IsMap())
+        return YamlError(where, value, key_path, "expected a mapping joint: [x, y]");
       for (const auto& j : value) {
         const std::string name = j.first.as<std::string>();
         const std::string j_path = key_path + "." + name;
@@ -84,8 +98,10 @@ StatusOr<KeyframeInput> ParseEntry(const YAML::Node& node, const std::string& wh
         if (!j.second.IsSequence() || j.second.size() != 2) {
           return YamlError(where, j.second, j_path, "expected [x, y] in pixels");
         }
-        SILMOCAP_ASSIGN_OR_RETURN(const double x, ParseFiniteDouble(j.second[0], where, j_path + "[0]"));
-        SILMOCAP_ASSIGN_OR_RETURN(const double y, ParseFiniteDouble(j.second[1], where, j_path + "[1]"));
+        SILMOCAP_ASSIGN_OR_RETURN(const double x,
+                                  ParseFiniteDouble(j.second[0], where, j_path + "[0]"));
+        SILMOCAP_ASSIGN_OR_RETURN(const double y,
+                                  ParseFiniteDouble(j.second[1], where, j_path + "[1]"));
         entry.joints_px[*joint] = glm::dvec2(x, y);
       }
     } else {
@@ -115,8 +131,10 @@ int KeyframeInput::CountInputs() const {
 }
 
 void UserInputs::Add(const KeyframeInput& entry) {
-  auto it = std::lower_bound(entries_.begin(), entries_.end(), entry.frame,
-                             [](const KeyframeInput& e, int frame) { return e.frame < frame; });
+  auto it = std::lower_bound(
+      entries_.begin(), entries_.end(), entry.frame, [](const KeyframeInput& e, int frame) {
+        return e.frame < frame;
+      });
   if (it == entries_.end() || it->frame != entry.frame) {
     entries_.insert(it, entry);
     return;
@@ -176,7 +194,8 @@ StatusOr<UserInputs> UserInputs::FromYamlString(const std::string& text, const s
       if (key != "keyframes") return YamlError(where, kv.first, key, "unknown key");
       const YAML::Node& list = kv.second;
       if (list.IsNull()) continue;
-      if (!list.IsSequence()) return YamlError(where, list, key, "expected a list of key-frame entries");
+      if (!list.IsSequence())
+        return YamlError(where, list, key, "expected a list of key-frame entries");
       for (size_t i = 0; i < list.size(); ++i) {
         SILMOCAP_ASSIGN_OR_RETURN(KeyframeInput entry,
                                   ParseEntry(list[i], where, fmt::format("keyframes[{}]", i)));
@@ -208,7 +227,8 @@ std::string UserInputs::ToYamlString() const {
       if (!e.direction[i]) continue;
       if (!any_direction) out += "    directions:\n";
       any_direction = true;
-      out += fmt::format("      {}: {}\n", SegmentName(SegmentAt(i)), DepthDirectionName(*e.direction[i]));
+      out += fmt::format(
+          "      {}: {}\n", SegmentName(SegmentAt(i)), DepthDirectionName(*e.direction[i]));
     }
     if (!e.joints_px.empty()) {
       out += "    joints:\n";

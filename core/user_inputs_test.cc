@@ -181,33 +181,46 @@ TEST_P(UserInputsMalformed, ReportsFileLineAndKey) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    AllCases, UserInputsMalformed,
+    AllCases,
+    UserInputsMalformed,
     ::testing::Values(
-        MalformedCase{"UnknownTopKey", "keyframes: []\nextra: 1\n", "in.yaml:2: extra: unknown key"},
+        MalformedCase{
+            "UnknownTopKey", "keyframes: []\nextra: 1\n", "in.yaml:2: extra: unknown key"},
         MalformedCase{"RootNotMap", "- 1\n- 2\n", "in.yaml:1: (root)"},
-        MalformedCase{"KeyframesNotList", "keyframes: 3\n", "in.yaml:1: keyframes: expected a list"},
+        MalformedCase{
+            "KeyframesNotList", "keyframes: 3\n", "in.yaml:1: keyframes: expected a list"},
         MalformedCase{"EntryNotMap", "keyframes:\n  - 5\n", "in.yaml:2: keyframes[0]"},
-        MalformedCase{"MissingFrame", "keyframes:\n  - orientation: left\n",
+        MalformedCase{"MissingFrame",
+                      "keyframes:\n  - orientation: left\n",
                       "in.yaml:2: keyframes[0].frame: missing"},
-        MalformedCase{"FrameNotInteger", "keyframes:\n  - frame: abc\n",
+        MalformedCase{"FrameNotInteger",
+                      "keyframes:\n  - frame: abc\n",
                       "in.yaml:2: keyframes[0].frame: 'abc' is not an integer"},
-        MalformedCase{"NegativeFrame", "keyframes:\n  - frame: -2\n",
+        MalformedCase{"NegativeFrame",
+                      "keyframes:\n  - frame: -2\n",
                       "in.yaml:2: keyframes[0].frame: -2 must be >= 0"},
-        MalformedCase{"UnknownEntryKey", "keyframes:\n  - frame: 0\n    orientaton: left\n",
+        MalformedCase{"UnknownEntryKey",
+                      "keyframes:\n  - frame: 0\n    orientaton: left\n",
                       "in.yaml:3: keyframes[0].orientaton: unknown key"},
-        MalformedCase{"BadOrientation", "keyframes:\n  - frame: 0\n    orientation: up\n",
+        MalformedCase{"BadOrientation",
+                      "keyframes:\n  - frame: 0\n    orientation: up\n",
                       "in.yaml:3: keyframes[0].orientation: orientation 'up'"},
-        MalformedCase{"UnknownSegment",
-                      "keyframes:\n  - frame: 0\n  - frame: 1\n    directions:\n      left_arm: toward\n",
-                      "in.yaml:5: keyframes[1].directions.left_arm: unknown segment"},
-        MalformedCase{"HeadDirection", "keyframes:\n  - frame: 0\n    directions: {head: away}\n",
+        MalformedCase{
+            "UnknownSegment",
+            "keyframes:\n  - frame: 0\n  - frame: 1\n    directions:\n      left_arm: toward\n",
+            "in.yaml:5: keyframes[1].directions.left_arm: unknown segment"},
+        MalformedCase{"HeadDirection",
+                      "keyframes:\n  - frame: 0\n    directions: {head: away}\n",
                       "keyframes[0].directions.head: the head has no direction"},
-        MalformedCase{"BadDirection",
-                      "keyframes:\n  - frame: 0\n    directions:\n      torso: sideways\n",
-                      "in.yaml:4: keyframes[0].directions.torso: unknown depth direction 'sideways'"},
-        MalformedCase{"DirectionsNotMap", "keyframes:\n  - frame: 0\n    directions: [torso]\n",
+        MalformedCase{
+            "BadDirection",
+            "keyframes:\n  - frame: 0\n    directions:\n      torso: sideways\n",
+            "in.yaml:4: keyframes[0].directions.torso: unknown depth direction 'sideways'"},
+        MalformedCase{"DirectionsNotMap",
+                      "keyframes:\n  - frame: 0\n    directions: [torso]\n",
                       "in.yaml:3: keyframes[0].directions: expected a mapping"},
-        MalformedCase{"UnknownJoint", "keyframes:\n  - frame: 0\n    joints:\n      nose: [1, 2]\n",
+        MalformedCase{"UnknownJoint",
+                      "keyframes:\n  - frame: 0\n    joints:\n      nose: [1, 2]\n",
                       "in.yaml:4: keyframes[0].joints.nose: unknown joint"},
         MalformedCase{"JointWrongArity",
                       "keyframes:\n  - frame: 0\n    joints:\n      neck: [1, 2, 3]\n",
@@ -215,10 +228,13 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedCase{"JointNotNumber",
                       "keyframes:\n  - frame: 0\n    joints:\n      neck: [1, x]\n",
                       "keyframes[0].joints.neck[1]: 'x' is not a finite number"},
-        MalformedCase{"JointNan", "keyframes:\n  - frame: 0\n    joints:\n      neck: [.nan, 1]\n",
+        MalformedCase{"JointNan",
+                      "keyframes:\n  - frame: 0\n    joints:\n      neck: [.nan, 1]\n",
                       "keyframes[0].joints.neck[0]"},
         MalformedCase{"InvalidYaml", "keyframes:\n  - frame: [0\n", "in.yaml:"}),
-    [](const ::testing::TestParamInfo<MalformedCase>& param_info) { return param_info.param.name; });
+    [](const ::testing::TestParamInfo<MalformedCase>& param_info) {
+      return param_info.param.name;
+    });
 
 TEST(DepthDirection, NamesRoundTripAndUnknownIsNamed) {
   for (DepthDirection d : {DepthDirection::kToward, DepthDirection::kAway}) {

@@ -402,8 +402,8 @@ StatusOr<SequenceMetrics> ComputeSequenceMetrics(const std::vector<FrameTruth>& 
       return InvalidArgument("truth frame {} appears twice", truth[i].frame);
     }
     if (!(truth[i].scale > 0.0) || !std::isfinite(truth[i].scale)) {
-      return InvalidArgument("truth frame {}: scale = {}: must be > 0", truth[i].frame,
-                             truth[i].scale);
+      return InvalidArgument(
+          "truth frame {}: scale = {}: must be > 0", truth[i].frame, truth[i].scale);
     }
   }
   std::map<int, const SolvedFrame*> solved_by_frame;

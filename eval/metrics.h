@@ -79,11 +79,11 @@ struct SegmentMetrics {
 
 // Metrics over one set of frames (all frames, or key frames only).
 struct SubsetMetrics {
-  int frames = 0;           // truth frames in the subset
-  int scored_frames = 0;    // frames with a usable estimate
-  int missed_frames = 0;    // "no_performer" / "failed" / missing (see the file comment)
+  int frames = 0;         // truth frames in the subset
+  int scored_frames = 0;  // frames with a usable estimate
+  int missed_frames = 0;  // "no_performer" / "failed" / missing (see the file comment)
   int no_performer_frames = 0;
-  double miss_rate = 0.0;   // missed / frames
+  double miss_rate = 0.0;             // missed / frames
   ErrorStats joint2d_err_px;          // per frame-joint, all 15 joints
   ErrorStats joint2d_err_pct_height;  // same, in % of the height on the image
   double pck_005 = 0.0;  // fraction of frame-joints within 5% of the image height (misses: wrong)
@@ -94,8 +94,8 @@ struct SubsetMetrics {
   int depth_dir_count = 0;
   int depth_dir_errors = 0;
   double depth_dir_error_rate = 0.0;
-  int lr_swap_count = 0;       // frame-limbs judged swapped
-  int lr_limb_count = 0;       // frame-limbs examined (4 limbs per scored frame)
+  int lr_swap_count = 0;  // frame-limbs judged swapped
+  int lr_limb_count = 0;  // frame-limbs examined (4 limbs per scored frame)
   double lr_swap_rate = 0.0;
   // Mean over joints and triples of consecutive scored frames (frame t-1, t, t+1, with t in the
   // subset) of |second difference of estimated joints - that of true joints|, both root-aligned
@@ -124,8 +124,8 @@ struct FrameMetrics {
 };
 
 struct SequenceMetrics {
-  SubsetMetrics all;        // every truth frame
-  SubsetMetrics keyframes;  // frames with SolvedFrame::keyframe == true
+  SubsetMetrics all;                 // every truth frame
+  SubsetMetrics keyframes;           // frames with SolvedFrame::keyframe == true
   std::vector<FrameMetrics> frames;  // one per truth frame, in truth order
   // Silhouettes (filled by AddSilhouetteScores; count 0 when never called).
   ErrorStats silhouette_iou;

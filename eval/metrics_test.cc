@@ -78,8 +78,8 @@ TEST(ComputeSequenceMetrics, IdenticalPosesGiveZeroErrors) {
 TEST(ComputeSequenceMetrics, PaMpjpeIgnoresTranslationRotationAndScale) {
   const BodyDimensions body = Table1Body();
   const auto truth = Sequence(3, body);
-  const glm::dmat3 rot(glm::rotate(glm::dmat4(1.0), glm::radians(50.0),
-                                   glm::normalize(glm::dvec3(0.3, 1.0, 0.2))));
+  const glm::dmat3 rot(
+      glm::rotate(glm::dmat4(1.0), glm::radians(50.0), glm::normalize(glm::dvec3(0.3, 1.0, 0.2))));
   std::vector<SolvedFrame> translated, similar;
   for (const auto& t : truth) {
     SolvedFrame a = PerfectSolve(t);
@@ -176,7 +176,7 @@ TEST(ComputeSequenceMetrics, InPlaneAngleErrorWraps) {
 TEST(ComputeSequenceMetrics, DepthDirectionErrorOnlyWhereForeshortened) {
   const BodyDimensions body = Table1Body();
   PoseParams p = StandingPose();
-  p.set_tilt_deg(Segment::kLeftUpperLeg, 40.0);  // foreshortening cos 40 = 0.77
+  p.set_tilt_deg(Segment::kLeftUpperLeg, 40.0);   // foreshortening cos 40 = 0.77
   p.set_tilt_deg(Segment::kRightUpperLeg, 10.0);  // cos 10 = 0.985: not counted at 0.95
   FrameTruth t = TruthOf(0, p, body);
   // A foreshortened head whose nearer end the estimate gets wrong is never counted.
@@ -260,8 +260,8 @@ TEST(ComputeSequenceMetrics, KeyFrameSubsetSeesOnlyKeyFrames) {
   EXPECT_EQ(ankle.count, 4);
   EXPECT_NEAR(ankle.mean, 100.0 * (14.0 / 4.0) / 175.0, 1e-9);
   const auto flat = Flatten(*m);
-  EXPECT_NEAR(Get(flat, "keyframes.segment.right_lower_leg.joint2d_err_pct_height.mean"), 0.0,
-              1e-9);
+  EXPECT_NEAR(
+      Get(flat, "keyframes.segment.right_lower_leg.joint2d_err_pct_height.mean"), 0.0, 1e-9);
 }
 
 TEST(ComputeSequenceMetrics, RejectsMismatchedFrames) {
@@ -351,12 +351,21 @@ TEST(Flatten, StableNamesIncludingTheHarnessKeys) {
   const auto flat = Flatten(*m);
   std::set<std::string> names;
   for (const auto& [k, v] : flat) EXPECT_TRUE(names.insert(k).second) << "duplicate " << k;
-  for (const char* required :
-       {"joint2d_err_pct_height.median", "mpjae_deg.mean", "pa_mpjpe_pct_height.mean",
-        "pck_0.05", "pck_0.10", "angle2d_err_deg.mean", "depth_dir_error_rate", "lr_swap_rate",
-        "accel_err_pct_height", "silhouette_iou.mean", "time_ms_per_frame",
-        "segment.left_upper_arm.mpjae_deg.mean", "keyframes.mpjae_deg.mean", "inputs",
-        "input_ratio"}) {
+  for (const char* required : {"joint2d_err_pct_height.median",
+                               "mpjae_deg.mean",
+                               "pa_mpjpe_pct_height.mean",
+                               "pck_0.05",
+                               "pck_0.10",
+                               "angle2d_err_deg.mean",
+                               "depth_dir_error_rate",
+                               "lr_swap_rate",
+                               "accel_err_pct_height",
+                               "silhouette_iou.mean",
+                               "time_ms_per_frame",
+                               "segment.left_upper_arm.mpjae_deg.mean",
+                               "keyframes.mpjae_deg.mean",
+                               "inputs",
+                               "input_ratio"}) {
     EXPECT_TRUE(names.count(required)) << required;
   }
   EXPECT_DOUBLE_EQ(Get(flat, "time_ms_per_frame"), 40.0 / 3.0);

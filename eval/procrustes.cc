@@ -61,7 +61,8 @@ StatusOr<ProcrustesResult> AlignProcrustes(const std::vector<glm::dvec3>& source
 
   ProcrustesResult result;
   for (int c = 0; c < 3; ++c) {
-    for (int rr = 0; rr < 3; ++rr) result.transform.rotation[c][rr] = r(rr, c);  // glm: column-major
+    for (int rr = 0; rr < 3; ++rr)
+      result.transform.rotation[c][rr] = r(rr, c);  // glm: column-major
   }
   result.transform.scale = scale;
   result.transform.translation = glm::dvec3(t(0), t(1), t(2));

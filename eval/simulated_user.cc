@@ -75,8 +75,8 @@ StatusOr<std::vector<const FrameTruth*>> KeyframeTruths(const std::vector<FrameT
       return InvalidArgument("keyframes[{}] = {}: no ground truth for this frame", k, keyframes[k]);
     }
     if (!(it->second->scale > 0.0) || !std::isfinite(it->second->scale)) {
-      return InvalidArgument("truth frame {}: scale = {}: must be > 0", keyframes[k],
-                             it->second->scale);
+      return InvalidArgument(
+          "truth frame {}: scale = {}: must be > 0", keyframes[k], it->second->scale);
     }
     out.push_back(it->second);
   }
@@ -119,21 +119,32 @@ std::vector<KeyframeInput> OrientationAndDirections(const std::vector<const Fram
 
 Segment ReferenceSegment(Joint j) {
   switch (j) {
-    case Joint::kHeadTop: return Segment::kHead;
-    case Joint::kNeck: return Segment::kTorso;
+    case Joint::kHeadTop:
+      return Segment::kHead;
+    case Joint::kNeck:
+      return Segment::kTorso;
     case Joint::kLeftShoulder:
-    case Joint::kLeftElbow: return Segment::kLeftUpperArm;
+    case Joint::kLeftElbow:
+      return Segment::kLeftUpperArm;
     case Joint::kRightShoulder:
-    case Joint::kRightElbow: return Segment::kRightUpperArm;
-    case Joint::kLeftWrist: return Segment::kLeftLowerArm;
-    case Joint::kRightWrist: return Segment::kRightLowerArm;
+    case Joint::kRightElbow:
+      return Segment::kRightUpperArm;
+    case Joint::kLeftWrist:
+      return Segment::kLeftLowerArm;
+    case Joint::kRightWrist:
+      return Segment::kRightLowerArm;
     case Joint::kLeftHip:
-    case Joint::kLeftKnee: return Segment::kLeftUpperLeg;
+    case Joint::kLeftKnee:
+      return Segment::kLeftUpperLeg;
     case Joint::kRightHip:
-    case Joint::kRightKnee: return Segment::kRightUpperLeg;
-    case Joint::kLeftAnkle: return Segment::kLeftLowerLeg;
-    case Joint::kRightAnkle: return Segment::kRightLowerLeg;
-    case Joint::kPelvis: return Segment::kTorso;
+    case Joint::kRightKnee:
+      return Segment::kRightUpperLeg;
+    case Joint::kLeftAnkle:
+      return Segment::kLeftLowerLeg;
+    case Joint::kRightAnkle:
+      return Segment::kRightLowerLeg;
+    case Joint::kPelvis:
+      return Segment::kTorso;
   }
   return Segment::kTorso;
 }

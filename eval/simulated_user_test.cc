@@ -243,12 +243,12 @@ TEST(SimulateTaylorClicks, ClickNoiseIsDeterministicBySeed) {
     for (int j = 0; j < kNumJoints; ++j) {
       EXPECT_EQ(a->poses[k].joints_px[j], b->poses[k].joints_px[j]);
       if (a->poses[k].joints_px[j] != c->poses[k].joints_px[j]) differs = true;
-      max_offset = std::max(max_offset, glm::length(a->poses[k].joints_px[j] -
-                                                    truth[0].joints2d[j]));
+      max_offset =
+          std::max(max_offset, glm::length(a->poses[k].joints_px[j] - truth[0].joints2d[j]));
     }
   }
   EXPECT_TRUE(differs);
-  EXPECT_GT(max_offset, 0.1);  // noise is applied
+  EXPECT_GT(max_offset, 0.1);   // noise is applied
   EXPECT_LT(max_offset, 20.0);  // ~2 px sigma: 10 sigma would be absurd
   TaylorClickOptions bad;
   bad.click_noise_px = -1.0;

@@ -2,11 +2,11 @@
 
 #include <cstdio>
 
+#include <OpenImageIO/oiioversion.h>
 #include <ceres/version.h>
 #include <embree3/rtcore_config.h>
 #include <fmt/core.h>
 #include <opencv2/core/version.hpp>
-#include <OpenImageIO/oiioversion.h>
 
 // yaml-cpp 0.7 has no version macro; experiments/commands.cmake passes the CMake package version.
 #ifndef SILMOCAP_YAML_CPP_VERSION
@@ -68,8 +68,8 @@ std::vector<std::pair<std::string, std::string>> LibraryVersions() {
       {"openimageio", OIIO_VERSION_STRING},
       {"ceres", CERES_VERSION_STRING},
       {"yaml_cpp", SILMOCAP_YAML_CPP_VERSION},
-      {"fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100,
-                          FMT_VERSION % 100)},
+      {"fmt",
+       fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100)},
       {"compiler", fmt::format("gcc {}", __VERSION__)},
   };
 }
@@ -77,7 +77,8 @@ std::vector<std::pair<std::string, std::string>> LibraryVersions() {
 std::string SourceDir() { return SILMOCAP_SOURCE_DIR; }
 
 std::vector<std::pair<std::string, std::string>> Provenance() {
-  std::vector<std::pair<std::string, std::string>> out = {{"git_revision", GitRevision(SourceDir())}};
+  std::vector<std::pair<std::string, std::string>> out = {
+      {"git_revision", GitRevision(SourceDir())}};
   for (const auto& kv : LibraryVersions()) out.push_back(kv);
   return out;
 }

@@ -1,13 +1,13 @@
 #include "experiments/config.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <limits>
 #include <map>
+
+#include <yaml-cpp/yaml.h>
 
 #include "core/camera.h"
 #include "core/frame_records.h"
@@ -56,7 +56,8 @@ KeyDef DoubleKey(const char* key,
                  std::function<double(const ExperimentConfig&)> read,
                  std::function<bool(double)> valid,
                  const char* constraint) {
-  return KeyDef{key, [read](const ExperimentConfig& c) { return FormatDouble(read(c)); },
+  return KeyDef{key,
+                [read](const ExperimentConfig& c) { return FormatDouble(read(c)); },
                 [ref, valid, constraint](ExperimentConfig* c, const std::string& text) {
                   double v = 0;
                   SILMOCAP_RETURN_IF_ERROR(ParseDouble(text, &v));
@@ -67,15 +68,21 @@ KeyDef DoubleKey(const char* key,
 }
 
 // Shorthand for a double member reached through an accessor lambda.
-#define SILMOCAP_DOUBLE_KEY(NAME, EXPR, VALID, CONSTRAINT)                                     \
-  DoubleKey(                                                                                   \
-      NAME, [](ExperimentConfig* c) -> double& { return c->EXPR; },                           \
-      [](const ExperimentConfig& c) { return c.EXPR; }, [](double v) { return VALID; }, CONSTRAINT)
+#define SILMOCAP_DOUBLE_KEY(NAME, EXPR, VALID, CONSTRAINT)    \
+  DoubleKey(                                                  \
+      NAME,                                                   \
+      [](ExperimentConfig* c) -> double& { return c->EXPR; }, \
+      [](const ExperimentConfig& c) { return c.EXPR; },       \
+      [](double v) { return VALID; },                         \
+      CONSTRAINT)
 
-KeyDef IntKey(const char* key, std::function<int&(ExperimentConfig*)> ref,
-              std::function<int(const ExperimentConfig&)> read, std::function<bool(int)> valid,
+KeyDef IntKey(const char* key,
+              std::function<int&(ExperimentConfig*)> ref,
+              std::function<int(const ExperimentConfig&)> read,
+              std::function<bool(int)> valid,
               const char* constraint) {
-  return KeyDef{key, [read](const ExperimentConfig& c) { return fmt::format("{}", read(c)); },
+  return KeyDef{key,
+                [read](const ExperimentConfig& c) { return fmt::format("{}", read(c)); },
                 [ref, valid, constraint](ExperimentConfig* c, const std::string& text) {
                   int v = 0;
                   SILMOCAP_RETURN_IF_ERROR(ParseInt(text, &v));
@@ -86,8 +93,8 @@ KeyDef IntKey(const char* key, std::function<int&(ExperimentConfig*)> ref,
 }
 
 KeyDef SeedKey(const char* key,
-              std::function<uint64_t&(ExperimentConfig*)> ref,
-              std::function<uint64_t(const ExperimentConfig&)> read) {
+               std::function<uint64_t&(ExperimentConfig*)> ref,
+               std::function<uint64_t(const ExperimentConfig&)> read) {
   return KeyDef{key,
                 [read](const ExperimentConfig& c) { return fmt::format("{}", read(c)); },
                 [ref](ExperimentConfig* c, const std::string& text) {
@@ -102,13 +109,15 @@ KeyDef SeedKey(const char* key,
 const std::vector<KeyDef>& Registry() {
   static const std::vector<KeyDef> keys = [] {
     std::vector<KeyDef> k;
-    k.push_back({"name", [](const ExperimentConfig& c) { return c.name; },
+    k.push_back({"name",
+                 [](const ExperimentConfig& c) { return c.name; },
                  [](ExperimentConfig* c, const std::string& v) {
                    SILMOCAP_RETURN_IF_ERROR(RequireRange(!v.empty(), "must not be empty"));
                    c->name = v;
                    return Status::Ok();
                  }});
-    k.push_back({"motion.path", [](const ExperimentConfig& c) { return c.render.motion.path; },
+    k.push_back({"motion.path",
+                 [](const ExperimentConfig& c) { return c.render.motion.path; },
                  [](ExperimentConfig* c, const std::string& v) {
                    SILMOCAP_RETURN_IF_ERROR(RequireRange(!v.empty(), "must name a BVH file"));
                    c->render.motion.path = v;
@@ -124,12 +133,15 @@ const std::vector<KeyDef>& Registry() {
                    MotionOptions& m = c->render.motion;
                    return ParseFrameRange(v, &m.start, &m.end, &m.step);
                  }});
-    k.push_back(SILMOCAP_DOUBLE_KEY("motion.fps", render.motion.fps, v >= 0.0 && v <= 1000.0,
+    k.push_back(SILMOCAP_DOUBLE_KEY("motion.fps",
+                                    render.motion.fps,
+                                    v >= 0.0 && v <= 1000.0,
                                     "must be in [0, 1000] (0 = the clip's own rate)"));
-    k.push_back({"motion.joint_map", [](const ExperimentConfig& c) { return c.render.motion.joint_map; },
+    k.push_back({"motion.joint_map",
+                 [](const ExperimentConfig& c) { return c.render.motion.joint_map; },
                  [](ExperimentConfig* c, const std::string& v) {
-                   SILMOCAP_RETURN_IF_ERROR(RequireRange(
-                       !v.empty(), "must be auto, cmu, secondlife or a mapping file"));
+                   SILMOCAP_RETURN_IF_ERROR(
+                       RequireRange(!v.empty(), "must be auto, cmu, secondlife or a mapping file"));
                    c->render.motion.joint_map = v;
                    return Status::Ok();
                  }});
@@ -143,13 +155,16 @@ const std::vector<KeyDef>& Registry() {
                    c->render.camera.type = *t;
                    return Status::Ok();
                  }});
-    k.push_back(SILMOCAP_DOUBLE_KEY("render.azimuth_deg", render.camera.azimuth_deg,
-                                    v >= -360.0 && v <= 360.0, "must be in [-360, 360]"));
-    k.push_back(SILMOCAP_DOUBLE_KEY("render.distance_m", render.camera.distance_m, v > 0.5,
-                                    "must be > 0.5"));
-    k.push_back(SILMOCAP_DOUBLE_KEY("render.fill", render.camera.fill, v > 0.0 && v <= 1.0,
-                                    "must be in (0, 1]"));
-    k.push_back({"render.background", [](const ExperimentConfig& c) { return c.render.background; },
+    k.push_back(SILMOCAP_DOUBLE_KEY("render.azimuth_deg",
+                                    render.camera.azimuth_deg,
+                                    v >= -360.0 && v <= 360.0,
+                                    "must be in [-360, 360]"));
+    k.push_back(SILMOCAP_DOUBLE_KEY(
+        "render.distance_m", render.camera.distance_m, v > 0.5, "must be > 0.5"));
+    k.push_back(SILMOCAP_DOUBLE_KEY(
+        "render.fill", render.camera.fill, v > 0.0 && v <= 1.0, "must be in (0, 1]"));
+    k.push_back({"render.background",
+                 [](const ExperimentConfig& c) { return c.render.background; },
                  [](ExperimentConfig* c, const std::string& v) {
                    c->render.background = v;
                    return Status::Ok();
@@ -165,31 +180,43 @@ const std::vector<KeyDef>& Registry() {
                        !ParseInt(v.substr(x + 1), &h).ok()) {
                      return InvalidArgument("expected WIDTHxHEIGHT, e.g. 640x480");
                    }
-                   SILMOCAP_RETURN_IF_ERROR(RequireRange(w >= 32 && w <= 8192 && h >= 32 && h <= 8192,
-                                                         "width and height must be in [32, 8192]"));
+                   SILMOCAP_RETURN_IF_ERROR(
+                       RequireRange(w >= 32 && w <= 8192 && h >= 32 && h <= 8192,
+                                    "width and height must be in [32, 8192]"));
                    c->render.camera.width_px = w;
                    c->render.camera.height_px = h;
                    return Status::Ok();
                  }});
-    k.push_back(SILMOCAP_DOUBLE_KEY("render.noise", render.noise_sigma, v >= 0.0 && v <= 128.0,
+    k.push_back(SILMOCAP_DOUBLE_KEY("render.noise",
+                                    render.noise_sigma,
+                                    v >= 0.0 && v <= 128.0,
                                     "must be in [0, 128] (8-bit levels)"));
-    k.push_back({"render.shadow",
-                 [](const ExperimentConfig& c) { return std::string(c.render.shadow ? "true" : "false"); },
-                 [](ExperimentConfig* c, const std::string& v) { return ParseBool(v, &c->render.shadow); }});
-    k.push_back(SILMOCAP_DOUBLE_KEY("render.flicker", render.flicker, v >= 0.0 && v <= 0.5,
-                                    "must be in [0, 0.5]"));
+    k.push_back(
+        {"render.shadow",
+         [](const ExperimentConfig& c) { return std::string(c.render.shadow ? "true" : "false"); },
+         [](ExperimentConfig* c, const std::string& v) {
+           return ParseBool(v, &c->render.shadow);
+         }});
+    k.push_back(SILMOCAP_DOUBLE_KEY(
+        "render.flicker", render.flicker, v >= 0.0 && v <= 0.5, "must be in [0, 0.5]"));
     k.push_back(IntKey(
-        "render.supersampling", [](ExperimentConfig* c) -> int& { return c->render.supersampling; },
+        "render.supersampling",
+        [](ExperimentConfig* c) -> int& { return c->render.supersampling; },
         [](const ExperimentConfig& c) { return c.render.supersampling; },
-        [](int v) { return v >= 1 && v <= 4; }, "must be in [1, 4]"));
+        [](int v) { return v >= 1 && v <= 4; },
+        "must be in [1, 4]"));
     k.push_back(SeedKey(
-        "render.seed", [](ExperimentConfig* c) -> uint64_t& { return c->render.seed; },
+        "render.seed",
+        [](ExperimentConfig* c) -> uint64_t& { return c->render.seed; },
         [](const ExperimentConfig& c) { return c.render.seed; }));
-    k.push_back(SILMOCAP_DOUBLE_KEY("body.height_m", render.body_height_m, v >= 0.5 && v <= 2.5,
+    k.push_back(SILMOCAP_DOUBLE_KEY("body.height_m",
+                                    render.body_height_m,
+                                    v >= 0.5 && v <= 2.5,
                                     "must be in [0.5, 2.5] (metres)"));
-    k.push_back(SILMOCAP_DOUBLE_KEY("body.perturb", render.body_perturb, v >= 0.0 && v < 0.5,
-                                    "must be in [0, 0.5)"));
-    k.push_back({"keyframes", [](const ExperimentConfig& c) { return c.keyframes; },
+    k.push_back(SILMOCAP_DOUBLE_KEY(
+        "body.perturb", render.body_perturb, v >= 0.0 && v < 0.5, "must be in [0, 0.5)"));
+    k.push_back({"keyframes",
+                 [](const ExperimentConfig& c) { return c.keyframes; },
                  [](ExperimentConfig* c, const std::string& v) {
                    StatusOr<KeyframeOptions> parsed = ParseKeyframeSpec(v);
                    if (!parsed.ok()) {
@@ -199,15 +226,21 @@ const std::vector<KeyDef>& Registry() {
                    c->keyframes = KeyframeSpecString(*parsed);
                    return Status::Ok();
                  }});
-    k.push_back(SILMOCAP_DOUBLE_KEY("user.click_noise_px", user.click_noise_px,
-                                    v >= 0.0 && v <= 100.0, "must be in [0, 100] (pixels)"));
-    k.push_back(SILMOCAP_DOUBLE_KEY("user.occlusion_tolerance", user.occlusion_tolerance,
+    k.push_back(SILMOCAP_DOUBLE_KEY("user.click_noise_px",
+                                    user.click_noise_px,
+                                    v >= 0.0 && v <= 100.0,
+                                    "must be in [0, 100] (pixels)"));
+    k.push_back(SILMOCAP_DOUBLE_KEY("user.occlusion_tolerance",
+                                    user.occlusion_tolerance,
                                     v > 0.0 && v <= 10.0,
                                     "must be in (0, 10] (fraction of the segment length)"));
-    k.push_back(SILMOCAP_DOUBLE_KEY("user.foreshortening_threshold", user.foreshortening_threshold,
-                                    v > 0.0 && v <= 1.0, "must be in (0, 1]"));
+    k.push_back(SILMOCAP_DOUBLE_KEY("user.foreshortening_threshold",
+                                    user.foreshortening_threshold,
+                                    v > 0.0 && v <= 1.0,
+                                    "must be in (0, 1]"));
     k.push_back(SeedKey(
-        "user.seed", [](ExperimentConfig* c) -> uint64_t& { return c->user.seed; },
+        "user.seed",
+        [](ExperimentConfig* c) -> uint64_t& { return c->user.seed; },
         [](const ExperimentConfig& c) { return c.user.seed; }));
     return k;
   }();
@@ -227,7 +260,9 @@ constexpr const char* kPaperPrefix = "paper.";
 bool StartsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
 // Applies a YAML document's mapping recursively. `where` is the file name for messages.
-Status ApplyNode(ExperimentConfig* config, const YAML::Node& node, const std::string& prefix,
+Status ApplyNode(ExperimentConfig* config,
+                 const YAML::Node& node,
+                 const std::string& prefix,
                  const std::string& where) {
   for (auto it = node.begin(); it != node.end(); ++it) {
     const int line = it->first.Mark().line + 1;
@@ -244,8 +279,11 @@ Status ApplyNode(ExperimentConfig* config, const YAML::Node& node, const std::st
       const bool known = FindKey(key) != nullptr || StartsWith(key, kSolverPrefix) ||
                          StartsWith(key, kPaperPrefix);
       if (!known) return InvalidArgument("{}:{}: {}: unknown key", where, line, key);
-      return InvalidArgument("{}:{}: {}: expected a single value (scalar), got {}", where, line,
-                             key, value.IsSequence() ? "a list" : "nothing");
+      return InvalidArgument("{}:{}: {}: expected a single value (scalar), got {}",
+                             where,
+                             line,
+                             key,
+                             value.IsSequence() ? "a list" : "nothing");
     }
     Status s = SetConfigValue(config, key, value.Scalar());
     if (!s.ok()) return Status(s.code(), fmt::format("{}:{}: {}", where, line, s.message()));
@@ -297,7 +335,8 @@ std::string EmitNested(const std::vector<std::pair<std::string, std::string>>& v
     size_t from = 0;
     while (true) {
       const size_t dot = key.find('.', from);
-      node = &node->Child(key.substr(from, dot == std::string::npos ? std::string::npos : dot - from));
+      node =
+          &node->Child(key.substr(from, dot == std::string::npos ? std::string::npos : dot - from));
       if (dot == std::string::npos) break;
       from = dot + 1;
     }
@@ -335,7 +374,8 @@ std::vector<std::pair<std::string, std::string>> ListConfigValues(const Experime
   for (const KeyDef& d : Registry()) out.emplace_back(d.key, d.get(config));
   for (auto& kv : SolverValues(config.solver)) out.push_back(std::move(kv));
   if (config.paper.ours) out.emplace_back("paper.ours", fmt::format("{}", *config.paper.ours));
-  if (config.paper.taylor) out.emplace_back("paper.taylor", fmt::format("{}", *config.paper.taylor));
+  if (config.paper.taylor)
+    out.emplace_back("paper.taylor", fmt::format("{}", *config.paper.taylor));
   return out;
 }
 
@@ -356,8 +396,8 @@ StatusOr<ExperimentConfig> LoadConfigString(const std::string& text, const std::
   }
   if (root.IsNull()) return config;
   if (!root.IsMap()) {
-    return InvalidArgument("{}:{}: expected a mapping of config keys at the top level", where,
-                           root.Mark().line + 1);
+    return InvalidArgument(
+        "{}:{}: expected a mapping of config keys at the top level", where, root.Mark().line + 1);
   }
   try {
     SILMOCAP_RETURN_IF_ERROR(ApplyNode(&config, root, "", where));
@@ -436,7 +476,8 @@ std::string ResolvedConfigYaml(const ExperimentConfig& config, const std::string
   return ConfigToYaml(config) + EmitNested(prov);
 }
 
-Status WriteResolvedConfig(const ExperimentConfig& config, const std::string& source_dir,
+Status WriteResolvedConfig(const ExperimentConfig& config,
+                           const std::string& source_dir,
                            const std::string& path) {
   return WriteFileAtomic(path, ResolvedConfigYaml(config, source_dir));
 }

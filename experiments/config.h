@@ -28,12 +28,12 @@ namespace silmocap {
 
 // The simulated user (eval/simulated_user.h) and the Taylor-style baseline's clicks.
 struct ExperimentUserOptions {
-  double click_noise_px = 2.0;            // Gaussian sigma of a simulated click (px), >= 0
-  double occlusion_tolerance = 0.1;       // joint correction when the automatic joint is further
-                                          // than this fraction of the segment length, > 0
-  double foreshortening_threshold = 0.95; // direction needed below this projected/true ratio,
-                                          // (0, 1]
-  uint64_t seed = 1;                      // click-noise generator seed
+  double click_noise_px = 2.0;             // Gaussian sigma of a simulated click (px), >= 0
+  double occlusion_tolerance = 0.1;        // joint correction when the automatic joint is further
+                                           // than this fraction of the segment length, > 0
+  double foreshortening_threshold = 0.95;  // direction needed below this projected/true ratio,
+                                           // (0, 1]
+  uint64_t seed = 1;                       // click-noise generator seed
 };
 
 // The paper's published input counts for the experiment this config mirrors (Sec. 4).
@@ -85,7 +85,8 @@ std::string HashText(const std::string& text);
 // ConfigToYaml plus a `provenance:` block (git revision of `source_dir`, seeds, library
 // versions, config hash), written atomically.
 std::string ResolvedConfigYaml(const ExperimentConfig& config, const std::string& source_dir);
-Status WriteResolvedConfig(const ExperimentConfig& config, const std::string& source_dir,
+Status WriteResolvedConfig(const ExperimentConfig& config,
+                           const std::string& source_dir,
                            const std::string& path);
 
 }  // namespace silmocap

@@ -1,8 +1,8 @@
 #include "experiments/config.h"
 
-#include <gtest/gtest.h>
-
 #include <string>
+
+#include <gtest/gtest.h>
 
 namespace silmocap {
 namespace {
@@ -141,8 +141,12 @@ TEST(ExperimentConfig, HashChangesWithAnyValueButRenderHashOnlyWithRenderKeys) {
 }
 
 TEST(ExperimentConfig, ShippedConfigsLoad) {
-  for (const char* name : {"paper_walk", "paper_dance", "walk_perspective", "walk_noise",
-                           "walk_perturbed", "walk_mog2"}) {
+  for (const char* name : {"paper_walk",
+                           "paper_dance",
+                           "walk_perspective",
+                           "walk_noise",
+                           "walk_perturbed",
+                           "walk_mog2"}) {
     StatusOr<ExperimentConfig> c =
         LoadConfigFile(std::string(SILMOCAP_SOURCE_DIR) + "/experiments/" + name + ".yaml");
     EXPECT_TRUE(c.ok()) << name << ": " << c.status().message();

@@ -57,23 +57,36 @@ Status GateOptions::Validate() const {
 std::string GateResult::Table() const {
   size_t w = 6;
   for (const GateRow& r : rows) w = std::max(w, r.config.size() + 1 + r.metric.size());
-  std::string t = fmt::format("{:<{}}  {:>10}  {:>10}  {:>10}  {:<6}  {}\n", "metric", w, "golden",
-                              "now", "tolerance", "better", "status");
+  std::string t = fmt::format("{:<{}}  {:>10}  {:>10}  {:>10}  {:<6}  {}\n",
+                              "metric",
+                              w,
+                              "golden",
+                              "now",
+                              "tolerance",
+                              "better",
+                              "status");
   for (const GateRow& r : rows) {
-    t += fmt::format("{:<{}}  {:>10}  {:>10}  {:>10}  {:<6}  {}\n", r.config + ":" + r.metric, w,
-                     Fmt(r.golden), Fmt(r.now), Fmt(r.tolerance), r.lower_is_better ? "lower" : "higher",
+    t += fmt::format("{:<{}}  {:>10}  {:>10}  {:>10}  {:<6}  {}\n",
+                     r.config + ":" + r.metric,
+                     w,
+                     Fmt(r.golden),
+                     Fmt(r.now),
+                     Fmt(r.tolerance),
+                     r.lower_is_better ? "lower" : "higher",
                      r.pass ? "ok" : "WORSE");
   }
-  t += pass ? "gate: PASS\n" : "gate: FAIL (a metric is worse than its golden value beyond tolerance)\n";
+  t += pass ? "gate: PASS\n"
+            : "gate: FAIL (a metric is worse than its golden value beyond tolerance)\n";
   return t;
 }
 
 StatusOr<GateResult> RunGate(const GateOptions& options) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
-  const fs::path golden_dir =
-      options.golden_dir.empty() ? fs::path(SourceDir()) / "results" / "golden" : fs::path(options.golden_dir);
-  const fs::path work_dir =
-      options.work_dir.empty() ? fs::path(SourceDir()) / "results" / "gate" : fs::path(options.work_dir);
+  const fs::path golden_dir = options.golden_dir.empty()
+                                  ? fs::path(SourceDir()) / "results" / "golden"
+                                  : fs::path(options.golden_dir);
+  const fs::path work_dir = options.work_dir.empty() ? fs::path(SourceDir()) / "results" / "gate"
+                                                     : fs::path(options.work_dir);
   std::vector<fs::path> configs;
   std::error_code ec;
   for (fs::directory_iterator it(golden_dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -123,7 +136,8 @@ StatusOr<GateResult> RunGate(const GateOptions& options) {
       if (have_golden) {
         // Keep the chosen metrics, tolerances and directions; only the golden values change.
         for (const Json& m : golden["metrics"]) {
-          add(m.value("metric", ""), m.value("direction", "") != "higher_is_better",
+          add(m.value("metric", ""),
+              m.value("direction", "") != "higher_is_better",
               m.value("tolerance", 0.0));
         }
       } else {
@@ -155,8 +169,8 @@ StatusOr<GateResult> RunGate(const GateOptions& options) {
       row.tolerance = m["tolerance"].get<double>();
       const std::string direction = m.value("direction", "lower_is_better");
       if (direction != "lower_is_better" && direction != "higher_is_better") {
-        return DataLoss("{}: direction = {}: must be lower_is_better or higher_is_better", where,
-                        direction);
+        return DataLoss(
+            "{}: direction = {}: must be lower_is_better or higher_is_better", where, direction);
       }
       row.lower_is_better = direction == "lower_is_better";
       row.now = summary.Get(row.metric);

@@ -18,18 +18,18 @@
 namespace silmocap {
 
 struct GateOptions {
-  std::string golden_dir;             // "" = <source>/results/golden
-  std::string work_dir;               // run folders; "" = <source>/results/gate
-  std::string cache_dir;              // render cache; "" = the run default
-  std::vector<std::string> overrides; // --set key=value, applied to every gate config
-  bool update = false;                // rewrite the golden files from this run
+  std::string golden_dir;              // "" = <source>/results/golden
+  std::string work_dir;                // run folders; "" = <source>/results/gate
+  std::string cache_dir;               // render cache; "" = the run default
+  std::vector<std::string> overrides;  // --set key=value, applied to every gate config
+  bool update = false;                 // rewrite the golden files from this run
   bool show_progress = true;
   Status Validate() const;
 };
 
 struct GateRow {
-  std::string config;     // gate config name
-  std::string metric;     // dotted summary.json key
+  std::string config;  // gate config name
+  std::string metric;  // dotted summary.json key
   double golden = 0.0;
   double now = 0.0;
   double tolerance = 0.0;
@@ -41,7 +41,8 @@ struct GateResult {
   std::vector<GateRow> rows;
   bool pass = true;
   bool updated = false;
-  std::string Table() const;  // a readable fixed-width table (metric, golden, now, tolerance, status)
+  std::string Table()
+      const;  // a readable fixed-width table (metric, golden, now, tolerance, status)
 };
 
 // Errors: no gate configs, malformed golden files (naming file and entry), a failed run.

@@ -1,8 +1,8 @@
 // `silmocap gate [--update] [--set key=value ...]`: exit 0 when every gate metric is within its
 // tolerance, 1 when one is worse, 2 on an error.
-#include <CLI/CLI.hpp>
-
 #include <cstdio>
+
+#include <CLI/CLI.hpp>
 
 #include "experiments/commands.h"
 #include "experiments/gate.h"
@@ -10,8 +10,9 @@
 namespace silmocap {
 
 void AddGateCommand(CLI::App& app, int* exit_code) {
-  auto* cmd = app.add_subcommand("gate", "Rerun the gate set (results/golden) and compare with "
-                                         "the golden metrics");
+  auto* cmd = app.add_subcommand("gate",
+                                 "Rerun the gate set (results/golden) and compare with "
+                                 "the golden metrics");
   auto options = std::make_shared<GateOptions>();
   cmd->add_flag("--update", options->update, "rewrite the golden values from this run");
   cmd->add_option("--set", options->overrides, "override a config key in every gate config");

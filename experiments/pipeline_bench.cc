@@ -2,8 +2,7 @@
 // 2D fit (Sec. 3.2-3.3) on 640x480 rendered frames, on all cores. The background model and the
 // silhouette tracker carry state from frame to frame, so they run as the in-order serial stage
 // of a TBB pipeline; the 2D fit (the expensive, per-frame independent part) runs in parallel.
-#include <benchmark/benchmark.h>
-#include <tbb/parallel_pipeline.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <memory>
@@ -11,7 +10,8 @@
 #include <thread>
 #include <vector>
 
-#include <unistd.h>
+#include <benchmark/benchmark.h>
+#include <tbb/parallel_pipeline.h>
 
 #include "core/image.h"
 #include "core/image_io.h"
@@ -28,9 +28,10 @@ constexpr int kFrames = 40;
 
 // Renders the clip once per process (the frames are the benchmark's input, not its work).
 const std::vector<ImageRgb8>* Frames() {
-  static const std::optional<std::vector<ImageRgb8>> frames = []() -> std::optional<std::vector<ImageRgb8>> {
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / ("silmocap_pipeline_bench_" + std::to_string(getpid()));
+  static const std::optional<std::vector<ImageRgb8>> frames =
+      []() -> std::optional<std::vector<ImageRgb8>> {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("silmocap_pipeline_bench_" + std::to_string(getpid()));
     RenderOptions render;
     render.motion.path = std::string(SILMOCAP_SOURCE_DIR) + "/data/mocap/131_01.bvh";
     render.motion.fps = 25;
@@ -81,31 +82,31 @@ void BM_FullPipeline(benchmark::State& state) {
     state.ResumeTiming();
     size_t next = 0;
     int fitted = 0;
-    tbb::parallel_pipeline(
-        tokens,
-        tbb::make_filter<void, std::shared_ptr<SilhouetteResult>>(
-            tbb::filter_mode::serial_in_order,
-            [&](tbb::flow_control& fc) -> std::shared_ptr<SilhouetteResult> {
-              if (next >= frames->size()) {
-                fc.stop();
-                return nullptr;
-              }
-              StatusOr<ImageGray8> fg = (*model)->Apply((*frames)[next++], silhouette.threshold);
-              if (!fg.ok()) return nullptr;
-              StatusOr<SilhouetteResult> sil = extractor.Extract(*fg);
-              if (!sil.ok() || !sil->performer_found) return nullptr;
-              return std::make_shared<SilhouetteResult>(std::move(sil).value());
-            }) &
-            tbb::make_filter<std::shared_ptr<SilhouetteResult>, int>(
-                tbb::filter_mode::parallel,
-                [&](std::shared_ptr<SilhouetteResult> sil) {
-                  if (!sil) return 0;
-                  StatusOr<Pose2d> pose = FitPose2d(sil->mask, fit);
-                  benchmark::DoNotOptimize(pose);
-                  return pose.ok() ? 1 : 0;
-                }) &
-            tbb::make_filter<int, void>(tbb::filter_mode::serial_out_of_order,
-                                        [&](int ok) { fitted += ok; }));
+    tbb::parallel_pipeline(tokens,
+                           tbb::make_filter<void, std::shared_ptr<SilhouetteResult>>(
+                               tbb::filter_mode::serial_in_order,
+                               [&](tbb::flow_control& fc) -> std::shared_ptr<SilhouetteResult> {
+                                 if (next >= frames->size()) {
+                                   fc.stop();
+                                   return nullptr;
+                                 }
+                                 StatusOr<ImageGray8> fg =
+                                     (*model)->Apply((*frames)[next++], silhouette.threshold);
+                                 if (!fg.ok()) return nullptr;
+                                 StatusOr<SilhouetteResult> sil = extractor.Extract(*fg);
+                                 if (!sil.ok() || !sil->performer_found) return nullptr;
+                                 return std::make_shared<SilhouetteResult>(std::move(sil).value());
+                               }) &
+                               tbb::make_filter<std::shared_ptr<SilhouetteResult>, int>(
+                                   tbb::filter_mode::parallel,
+                                   [&](std::shared_ptr<SilhouetteResult> sil) {
+                                     if (!sil) return 0;
+                                     StatusOr<Pose2d> pose = FitPose2d(sil->mask, fit);
+                                     benchmark::DoNotOptimize(pose);
+                                     return pose.ok() ? 1 : 0;
+                                   }) &
+                               tbb::make_filter<int, void>(tbb::filter_mode::serial_out_of_order,
+                                                           [&](int ok) { fitted += ok; }));
     benchmark::DoNotOptimize(fitted);
     processed += static_cast<int64_t>(frames->size());
   }

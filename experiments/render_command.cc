@@ -126,7 +126,13 @@ int RunRender(const RenderArgs& args) {
   std::printf(
       "silmocap render: %d frames at %.3g fps in %.1f s -> frames %s/frames/, masks %s/masks/, "
       "parts %s/parts/; ground truth %s/truth.jsonl and %s/sequence.json\n",
-      summary->frames, summary->fps, summary->seconds, d.c_str(), d.c_str(), d.c_str(), d.c_str(),
+      summary->frames,
+      summary->fps,
+      summary->seconds,
+      d.c_str(),
+      d.c_str(),
+      d.c_str(),
+      d.c_str(),
       d.c_str());
   return 0;
 }
@@ -139,7 +145,8 @@ void AddRenderCommand(CLI::App& app, int* exit_code) {
       "render", "Render a BVH clip with the 10-cylinder body: frames, masks, parts, ground truth");
   cmd->add_option("--motion", args->motion, "BVH motion file (e.g. data/mocap/131_01.bvh)");
   cmd->add_option("--out", args->out, "output directory");
-  cmd->add_option("--frames", args->frames, "START:END:STEP at the (resampled) rate, END exclusive");
+  cmd->add_option(
+      "--frames", args->frames, "START:END:STEP at the (resampled) rate, END exclusive");
   cmd->add_option("--fps", args->fps, "resample the clip to this rate first");
   cmd->add_option("--camera", args->camera, "orthographic | perspective")->capture_default_str();
   cmd->add_option("--size", args->size, "image size WxH")->capture_default_str();
@@ -149,7 +156,8 @@ void AddRenderCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of noise, flicker, texture, body perturbation")
       ->capture_default_str();
-  cmd->add_option("--azimuth", args->azimuth,
+  cmd->add_option("--azimuth",
+                  args->azimuth,
                   "camera azimuth (deg): 0 = in front of the performer, 90 = at their left")
       ->capture_default_str();
   cmd->add_option("--perturb", args->perturb, "body proportion perturbation fraction [0, 0.5)")

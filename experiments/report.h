@@ -18,7 +18,7 @@ namespace silmocap {
 // kept separately. Keys keep the file's order.
 struct RunSummary {
   std::string dir;
-  std::string name;         // the config's name (the sequence)
+  std::string name;  // the config's name (the sequence)
   std::string config_hash;
   std::vector<std::pair<std::string, double>> values;
   std::vector<std::pair<std::string, std::string>> strings;
@@ -37,7 +37,8 @@ StatusOr<std::string> MakeAccuracyTable(const std::vector<std::string>& run_dirs
                                         const std::string& command);
 
 // MakeAccuracyTable written atomically to `out_path`.
-Status WriteAccuracyTable(const std::vector<std::string>& run_dirs, const std::string& command,
+Status WriteAccuracyTable(const std::vector<std::string>& run_dirs,
+                          const std::string& command,
                           const std::string& out_path);
 
 }  // namespace silmocap

@@ -1,7 +1,7 @@
 // `silmocap report RUNS... --out FILE`.
-#include <CLI/CLI.hpp>
-
 #include <cstdio>
+
+#include <CLI/CLI.hpp>
 
 #include "experiments/commands.h"
 #include "experiments/report.h"

@@ -1,7 +1,7 @@
 // `silmocap run CONFIG --out DIR [--set key=value ...] [--cache DIR] [--overlays]`.
-#include <CLI/CLI.hpp>
-
 #include <cstdio>
+
+#include <CLI/CLI.hpp>
 
 #include "experiments/commands.h"
 #include "experiments/config.h"
@@ -11,8 +11,9 @@ namespace silmocap {
 
 void AddRunCommand(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
-      "run", "Render (or reuse the cached render), solve, and score ours, ours_auto and the "
-             "Taylor baseline against the ground truth");
+      "run",
+      "Render (or reuse the cached render), solve, and score ours, ours_auto and the "
+      "Taylor baseline against the ground truth");
   struct Args {
     std::string config;
     std::string out;
@@ -47,12 +48,18 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
       *exit_code = 1;
       return;
     }
-    std::printf("run %s: %d frames, %d key frames%s -> %s\n", config->name.c_str(),
-                result->frames, result->keyframes, result->render_cached ? " (cached render)" : "",
+    std::printf("run %s: %d frames, %d key frames%s -> %s\n",
+                config->name.c_str(),
+                result->frames,
+                result->keyframes,
+                result->render_cached ? " (cached render)" : "",
                 result->out_dir.c_str());
     for (const MethodResult& m : result->methods) {
-      std::printf("  %-9s inputs %4d  MPJAE %6.2f deg (key frames %6.2f)\n", m.name.c_str(),
-                  m.inputs, m.mpjae_deg_mean, m.keyframe_mpjae_deg_mean);
+      std::printf("  %-9s inputs %4d  MPJAE %6.2f deg (key frames %6.2f)\n",
+                  m.name.c_str(),
+                  m.inputs,
+                  m.mpjae_deg_mean,
+                  m.keyframe_mpjae_deg_mean);
     }
     std::printf("  input ratio ours/taylor %.3f\n", result->input_ratio);
     *exit_code = 0;

@@ -66,20 +66,31 @@ Json MethodJson(const MethodRun& m) {
   return j;
 }
 
-std::string SummaryMarkdown(const ExperimentConfig& config, const std::vector<MethodRun>& methods,
-                            int frames, int keyframes, const std::string& config_hash) {
+std::string SummaryMarkdown(const ExperimentConfig& config,
+                            const std::vector<MethodRun>& methods,
+                            int frames,
+                            int keyframes,
+                            const std::string& config_hash) {
   std::string md = fmt::format("# {}\n\n", config.name);
   md += fmt::format("Clip `{}` frames `{}`, {} frames, {} key frames; config hash `{}`.\n\n",
-                    config.render.motion.path, GetConfigValue(config, "motion.frames").value(),
-                    frames, keyframes, config_hash);
-  md += "| method | inputs | 2D err median (% height) | MPJAE mean (deg) | MPJAE key frames (deg) "
-        "| PA-MPJPE mean (% height) | PCK@0.05 |\n";
+                    config.render.motion.path,
+                    GetConfigValue(config, "motion.frames").value(),
+                    frames,
+                    keyframes,
+                    config_hash);
+  md +=
+      "| method | inputs | 2D err median (% height) | MPJAE mean (deg) | MPJAE key frames (deg) "
+      "| PA-MPJPE mean (% height) | PCK@0.05 |\n";
   md += "|---|---:|---:|---:|---:|---:|---:|\n";
   for (const MethodRun& m : methods) {
-    md += fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3f} |\n", m.name,
-                      m.counts.total, m.metrics.all.joint2d_err_pct_height.median,
-                      m.metrics.all.mpjae_deg.mean, m.metrics.keyframes.mpjae_deg.mean,
-                      m.metrics.all.pa_mpjpe_pct_height.mean, m.metrics.all.pck_005);
+    md += fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3f} |\n",
+                      m.name,
+                      m.counts.total,
+                      m.metrics.all.joint2d_err_pct_height.median,
+                      m.metrics.all.mpjae_deg.mean,
+                      m.metrics.keyframes.mpjae_deg.mean,
+                      m.metrics.all.pa_mpjpe_pct_height.mean,
+                      m.metrics.all.pck_005);
   }
   if (config.paper.ours || config.paper.taylor) {
     md += fmt::format("\nThe paper (Sec. 4): ours {} inputs, Taylor {} inputs.\n",
@@ -105,11 +116,14 @@ std::string ResolveDataPath(const std::string& path, const std::string& source_d
   return path;
 }
 
-StatusOr<std::string> EnsureRender(const ExperimentConfig& config, const std::string& cache_dir,
-                                   const std::string& source_dir, bool show_progress,
+StatusOr<std::string> EnsureRender(const ExperimentConfig& config,
+                                   const std::string& cache_dir,
+                                   const std::string& source_dir,
+                                   bool show_progress,
                                    bool* was_cached) {
   const std::string source = SourceOr(source_dir);
-  const fs::path root = cache_dir.empty() ? fs::path(source) / "results" / "cache" : fs::path(cache_dir);
+  const fs::path root =
+      cache_dir.empty() ? fs::path(source) / "results" / "cache" : fs::path(cache_dir);
   const fs::path final_dir = root / RenderHash(config);
   if (was_cached != nullptr) *was_cached = true;
   if (RenderComplete(final_dir)) return final_dir.string();
@@ -160,9 +174,10 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
 
   RunResult result;
   result.out_dir = options.out_dir;
-  SILMOCAP_ASSIGN_OR_RETURN(result.render_dir,
-                            EnsureRender(config, options.cache_dir, source, options.show_progress,
-                                         &result.render_cached));
+  SILMOCAP_ASSIGN_OR_RETURN(
+      result.render_dir,
+      EnsureRender(
+          config, options.cache_dir, source, options.show_progress, &result.render_cached));
   const fs::path render_dir(result.render_dir);
   SILMOCAP_ASSIGN_OR_RETURN(std::vector<FrameTruth> truth,
                             ReadTruthFile((render_dir / "truth.jsonl").string()));
@@ -184,7 +199,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
     bar = std::make_unique<Progress>("solve " + config.name, static_cast<int64_t>(truth.size()));
   }
   StatusOr<std::vector<Frame2d>> frames2d_or = Solve2dSequence(
-      *source_frames, solver,
+      *source_frames,
+      solver,
       [&bar](int done) {
         if (bar) bar->Update(done);
       },
@@ -213,13 +229,15 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
   SILMOCAP_RETURN_IF_ERROR(observer_status);
   std::vector<Frame2d> frames2d = std::move(frames2d_or).value();
   if (frames2d.size() != truth.size()) {
-    return DataLoss("render {}: {} frames but {} truth records", render_dir.string(),
-                    frames2d.size(), truth.size());
+    return DataLoss("render {}: {} frames but {} truth records",
+                    render_dir.string(),
+                    frames2d.size(),
+                    truth.size());
   }
   const std::vector<int> keyframe_indices = SelectKeyframes(frames2d, solver.keyframes);
   if (keyframe_indices.empty()) {
-    return FailedPrecondition("run {}: no key frame has a performer (keyframes = {})",
-                              config.name, config.keyframes);
+    return FailedPrecondition(
+        "run {}: no key frame has a performer (keyframes = {})", config.name, config.keyframes);
   }
   std::vector<int> key_frames;
   for (int i : keyframe_indices) key_frames.push_back(frames2d[i].frame);
@@ -229,13 +247,14 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
   user.occlusion_tolerance = config.user.occlusion_tolerance;
   // The user's orientation and direction statements depend only on the truth at the key frames.
   InputCounts statement_counts;
-  SILMOCAP_ASSIGN_OR_RETURN(UserInputs statements,
-                            SimulateUserWithoutCorrections(truth, key_frames, user,
-                                                           &statement_counts));
+  SILMOCAP_ASSIGN_OR_RETURN(
+      UserInputs statements,
+      SimulateUserWithoutCorrections(truth, key_frames, user, &statement_counts));
   // Fit2dOptions::orientation_prior: the orientation the user states (known only now, after the
   // key frames) is applied to the finished 2D fits, as Solve2dSequence does for `solve --inputs`.
   for (Frame2d& f : frames2d) {
-    if (f.status == "ok") ApplyOrientationPrior(statements.OrientationAt(f.frame), solver.fit2d, &f.pose);
+    if (f.status == "ok")
+      ApplyOrientationPrior(statements.OrientationAt(f.frame), solver.fit2d, &f.pose);
   }
   MetricsOptions metrics_options;
   metrics_options.foreshortening_threshold = config.user.foreshortening_threshold;
@@ -278,11 +297,12 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
       // No pose the lift would use (no performer, or a degenerate fit; the lift skips or fails
       // this key frame): the user is scored on the fit as it is, with the true sides.
       const FrameTruth& t = truth[i];
-      automatic.push_back(ToPerformerSided(frames2d[i].pose, t.orientation, t.params.torso_yaw_deg()));
+      automatic.push_back(
+          ToPerformerSided(frames2d[i].pose, t.orientation, t.params.torso_yaw_deg()));
     }
-    SILMOCAP_ASSIGN_OR_RETURN(UserInputs inputs,
-                              SimulateUser(truth, key_frames, automatic, true_body, user,
-                                           &methods[1].counts));
+    SILMOCAP_ASSIGN_OR_RETURN(
+        UserInputs inputs,
+        SimulateUser(truth, key_frames, automatic, true_body, user, &methods[1].counts));
     SILMOCAP_ASSIGN_OR_RETURN(methods[1].solved,
                               Lift3dSequence(frames2d, keyframe_indices, inputs, solver));
     methods[1].inputs = std::move(inputs);
@@ -321,7 +341,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
 
   std::string csv;
   {
-    const std::vector<std::pair<std::string, double>> header = Flatten(methods[0].metrics.frames.at(0));
+    const std::vector<std::pair<std::string, double>> header =
+        Flatten(methods[0].metrics.frames.at(0));
     csv = "method,status";
     for (const auto& [k, v] : header) csv += "," + k;
     csv += "\n";
@@ -341,9 +362,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
   summary["frames"] = static_cast<int>(truth.size());
   summary["keyframes"] = static_cast<int>(keyframe_indices.size());
   summary["keyframe_list"] = key_frames;
-  summary["input_ratio"] =
-      NumberOrNull(baseline_inputs > 0 ? static_cast<double>(methods[1].counts.total) / baseline_inputs
-                                       : NAN);
+  summary["input_ratio"] = NumberOrNull(
+      baseline_inputs > 0 ? static_cast<double>(methods[1].counts.total) / baseline_inputs : NAN);
   if (config.paper.ours || config.paper.taylor) {
     Json paper;
     if (config.paper.ours) paper["ours"] = *config.paper.ours;
@@ -361,30 +381,33 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
     double time_2d_ms = 0.0;
     for (const Frame2d& f : frames2d) time_2d_ms += f.time_ms;
     const double n = std::max<size_t>(1, frames2d.size());
-    mj["time_ms_per_frame"] =
-        ((m.name == "taylor" ? 0.0 : time_2d_ms) + m.lift_ms) / n;
+    mj["time_ms_per_frame"] = ((m.name == "taylor" ? 0.0 : time_2d_ms) + m.lift_ms) / n;
     methods_json[m.name] = mj;
   }
   summary["methods"] = methods_json;
   summary["render_hash"] = RenderHash(config);
   summary["time_total_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic((out / "summary.json").string(), summary.dump(2) + "\n"));
+  SILMOCAP_RETURN_IF_ERROR(
+      WriteFileAtomic((out / "summary.json").string(), summary.dump(2) + "\n"));
   // The simulated users' inputs, in the file format a real user writes (`solve --inputs`), so a
   // run's input counts can be inspected and replayed.
   for (const MethodRun& m : methods) {
     SILMOCAP_RETURN_IF_ERROR(m.inputs.WriteYaml((out / ("inputs_" + m.name + ".yaml")).string()));
   }
-  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic(
-      (out / "summary.md").string(),
-      SummaryMarkdown(config, methods, static_cast<int>(truth.size()),
-                      static_cast<int>(keyframe_indices.size()), config_hash)));
+  SILMOCAP_RETURN_IF_ERROR(
+      WriteFileAtomic((out / "summary.md").string(),
+                      SummaryMarkdown(config,
+                                      methods,
+                                      static_cast<int>(truth.size()),
+                                      static_cast<int>(keyframe_indices.size()),
+                                      config_hash)));
 
   // Solver outputs of `ours` (poses.jsonl, motion.bvh; overlays on request).
   SILMOCAP_RETURN_IF_ERROR(source_frames->Rewind());
   // The rendered rate (after resampling and step) is in sequence.json; fall back to the config.
-  double fps = config.render.motion.fps > 0 ? config.render.motion.fps / config.render.motion.step
-                                            : 25.0;
+  double fps =
+      config.render.motion.fps > 0 ? config.render.motion.fps / config.render.motion.step : 25.0;
   if (StatusOr<std::string> seq = ReadFileToString((render_dir / "sequence.json").string());
       seq.ok()) {
     const Json j = Json::parse(*seq, nullptr, /*allow_exceptions=*/false);
@@ -392,8 +415,13 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
       fps = j["fps"].get<double>();
     }
   }
-  SILMOCAP_RETURN_IF_ERROR(WriteSolveOutputs(*source_frames, frames2d, methods[1].solved, solver,
-                                             fps, out.string(), options.write_overlays));
+  SILMOCAP_RETURN_IF_ERROR(WriteSolveOutputs(*source_frames,
+                                             frames2d,
+                                             methods[1].solved,
+                                             solver,
+                                             fps,
+                                             out.string(),
+                                             options.write_overlays));
 
   result.frames = static_cast<int>(truth.size());
   result.keyframes = static_cast<int>(keyframe_indices.size());
@@ -401,7 +429,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
     result.methods.push_back(
         {m.name, m.counts.total, m.metrics.all.mpjae_deg.mean, m.metrics.keyframes.mpjae_deg.mean});
   }
-  result.input_ratio = summary["input_ratio"].is_null() ? NAN : summary["input_ratio"].get<double>();
+  result.input_ratio =
+      summary["input_ratio"].is_null() ? NAN : summary["input_ratio"].get<double>();
   return result;
 }
 

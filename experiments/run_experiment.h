@@ -18,25 +18,25 @@
 namespace silmocap {
 
 struct RunOptions {
-  std::string out_dir;           // created if missing; required
+  std::string out_dir;  // created if missing; required
   // Render cache root; "" = <source_dir>/results/cache. Renders live in <cache>/<RenderHash>.
   std::string cache_dir;
-  std::string source_dir;        // "" = the compiled-in source directory (git, data/ fallback)
-  bool write_overlays = false;   // solver overlays of `ours` (slow; off for sweeps and tests)
-  bool show_progress = true;     // progress bars on a terminal (stderr)
+  std::string source_dir;       // "" = the compiled-in source directory (git, data/ fallback)
+  bool write_overlays = false;  // solver overlays of `ours` (slow; off for sweeps and tests)
+  bool show_progress = true;    // progress bars on a terminal (stderr)
   Status Validate() const;
 };
 
 struct MethodResult {
-  std::string name;         // "ours_auto" | "ours" | "taylor"
-  int inputs = 0;           // headline input count (eval/simulated_user.h InputCounts::total)
+  std::string name;  // "ours_auto" | "ours" | "taylor"
+  int inputs = 0;    // headline input count (eval/simulated_user.h InputCounts::total)
   double mpjae_deg_mean = 0.0;
   double keyframe_mpjae_deg_mean = 0.0;
 };
 
 struct RunResult {
   std::string out_dir;
-  std::string render_dir;   // the cache entry used
+  std::string render_dir;  // the cache entry used
   bool render_cached = false;
   int frames = 0;
   int keyframes = 0;
@@ -47,8 +47,10 @@ struct RunResult {
 // Renders `config` into the cache unless an entry with its RenderHash exists. Concurrent callers
 // for the same hash render into private temporary folders; the first rename into place wins and
 // the others discard their copy. Returns the cache entry's folder.
-StatusOr<std::string> EnsureRender(const ExperimentConfig& config, const std::string& cache_dir,
-                                   const std::string& source_dir, bool show_progress,
+StatusOr<std::string> EnsureRender(const ExperimentConfig& config,
+                                   const std::string& cache_dir,
+                                   const std::string& source_dir,
+                                   bool show_progress,
                                    bool* was_cached = nullptr);
 
 StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptions& options);

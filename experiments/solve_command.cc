@@ -41,7 +41,8 @@ double ResolveFps(const SolveArgs& args) {
 
 Status RunSolve(const SolveArgs& args) {
   SolverOptions options;
-  if (!args.keyframes.empty()) SILMOCAP_RETURN_IF_ERROR(SetSolverOption(&options, "keyframes", args.keyframes));
+  if (!args.keyframes.empty())
+    SILMOCAP_RETURN_IF_ERROR(SetSolverOption(&options, "keyframes", args.keyframes));
   for (const std::string& kv : args.sets) {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos) return InvalidArgument("--set '{}': expected key=value", kv);
@@ -52,7 +53,8 @@ Status RunSolve(const SolveArgs& args) {
   if (!args.inputs_file.empty()) {
     SILMOCAP_ASSIGN_OR_RETURN(inputs, UserInputs::ReadYaml(args.inputs_file));
   }
-  if (args.fps < 0.0) return InvalidArgument("--fps = {}: must be > 0 (or 0 = automatic)", args.fps);
+  if (args.fps < 0.0)
+    return InvalidArgument("--fps = {}: must be > 0 (or 0 = automatic)", args.fps);
   SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> source, FrameSource::Open(args.input));
   const double fps = ResolveFps(args);
 
@@ -61,8 +63,9 @@ Status RunSolve(const SolveArgs& args) {
     Progress progress("solve 2D", 0);
     // The user's orientation statements are the 2D fit's prior (Fit2dOptions::orientation_prior).
     SILMOCAP_ASSIGN_OR_RETURN(
-        frames, Solve2dSequence(*source, options, [&](int done) { progress.Update(done); }, {},
-                                &inputs));
+        frames,
+        Solve2dSequence(
+            *source, options, [&](int done) { progress.Update(done); }, {}, &inputs));
     progress.Finish();
   }
   std::vector<int> keys = SelectKeyframes(frames, options.keyframes);
@@ -71,14 +74,18 @@ Status RunSolve(const SolveArgs& args) {
   for (const KeyframeInput& entry : inputs.entries()) {
     if (entry.frame < 0 || entry.frame >= static_cast<int>(frames.size())) {
       return OutOfRange("{}: an entry for frame {} is outside the input (frames 0..{})",
-                        args.inputs_file, entry.frame, static_cast<int>(frames.size()) - 1);
+                        args.inputs_file,
+                        entry.frame,
+                        static_cast<int>(frames.size()) - 1);
     }
     if (!entry.joints_px.empty() && frames[entry.frame].status == "ok") keys.push_back(entry.frame);
   }
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> solved, Lift3dSequence(frames, keys, inputs, options));
-  SILMOCAP_RETURN_IF_ERROR(WriteSolveOutputs(*source, frames, solved, options, fps, args.out_dir, !args.no_overlays));
+  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> solved,
+                            Lift3dSequence(frames, keys, inputs, options));
+  SILMOCAP_RETURN_IF_ERROR(
+      WriteSolveOutputs(*source, frames, solved, options, fps, args.out_dir, !args.no_overlays));
 
   int no_performer = 0;
   double fit_ms = 0.0;
@@ -103,11 +110,16 @@ Status RunSolve(const SolveArgs& args) {
   nlohmann::ordered_json libs;
   for (const auto& [name, version] : LibraryVersions()) libs[name] = version;
   j["libraries"] = libs;
-  SILMOCAP_RETURN_IF_ERROR(
-      WriteFileAtomic((std::filesystem::path(args.out_dir) / "solve.json").string(), j.dump(2) + "\n"));
-  std::printf("silmocap solve: %zu frames (%d without performer), %zu key frames, 2D pass %.1f ms/frame -> %s\n",
-              frames.size(), no_performer, keys.size(), frames.empty() ? 0.0 : fit_ms / frames.size(),
-              args.out_dir.c_str());
+  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic(
+      (std::filesystem::path(args.out_dir) / "solve.json").string(), j.dump(2) + "\n"));
+  std::printf(
+      "silmocap solve: %zu frames (%d without performer), %zu key frames, 2D pass %.1f ms/frame -> "
+      "%s\n",
+      frames.size(),
+      no_performer,
+      keys.size(),
+      frames.empty() ? 0.0 : fit_ms / frames.size(),
+      args.out_dir.c_str());
   return Status::Ok();
 }
 
@@ -115,12 +127,14 @@ Status RunSolve(const SolveArgs& args) {
 
 void AddSolveCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<SolveArgs>();
-  auto* cmd = app.add_subcommand("solve", "3D motion from a single-view video or a folder of frames (the paper's method)");
+  auto* cmd = app.add_subcommand(
+      "solve", "3D motion from a single-view video or a folder of frames (the paper's method)");
   cmd->add_option("input", args->input, "video file or folder of frames")->required();
   cmd->add_option("--out", args->out_dir, "output directory")->required();
   cmd->add_option("--inputs", args->inputs_file, "user inputs (YAML, see core/user_inputs.h)");
   cmd->add_option("--keyframes", args->keyframes, "every:K | list:A,B,... | auto[:W]");
-  cmd->add_option("--set", args->sets, "solver option key=value (repeatable), e.g. fit2d.angle_divisions=8");
+  cmd->add_option(
+      "--set", args->sets, "solver option key=value (repeatable), e.g. fit2d.angle_divisions=8");
   cmd->add_flag("--no-overlays", args->no_overlays, "skip overlays/ and contact_sheet.png");
   cmd->add_option("--fps", args->fps, "BVH frame rate (default: the video's, 25 for a folder)");
   cmd->callback([args, exit_code]() {

@@ -39,22 +39,29 @@ template <typename Member>
 Key IntKey(std::string name, Member member) {
   return {std::move(name),
           [member](SolverOptions* o, const std::string& t) { return ParseInt(t, &member(*o)); },
-          [member](const SolverOptions& o) { return fmt::format("{}", member(const_cast<SolverOptions&>(o))); }};
+          [member](const SolverOptions& o) {
+            return fmt::format("{}", member(const_cast<SolverOptions&>(o)));
+          }};
 }
 template <typename Member>
 Key DoubleKey(std::string name, Member member) {
   return {std::move(name),
           [member](SolverOptions* o, const std::string& t) { return ParseDouble(t, &member(*o)); },
-          [member](const SolverOptions& o) { return DoubleText(member(const_cast<SolverOptions&>(o))); }};
+          [member](const SolverOptions& o) {
+            return DoubleText(member(const_cast<SolverOptions&>(o)));
+          }};
 }
 template <typename Member>
 Key BoolKey(std::string name, Member member) {
   return {std::move(name),
           [member](SolverOptions* o, const std::string& t) { return ParseBool(t, &member(*o)); },
-          [member](const SolverOptions& o) { return std::string(member(const_cast<SolverOptions&>(o)) ? "true" : "false"); }};
+          [member](const SolverOptions& o) {
+            return std::string(member(const_cast<SolverOptions&>(o)) ? "true" : "false");
+          }};
 }
 
-#define SILMOCAP_FIELD(path) [](SolverOptions& o) -> auto& { return o.path; }
+#define SILMOCAP_FIELD(path) \
+  [](SolverOptions & o) -> auto& { return o.path; }
 
 const std::vector<Key>& Keys() {
   static const std::vector<Key> keys = [] {
@@ -66,46 +73,65 @@ const std::vector<Key>& Keys() {
                    o->background.method = *m;
                    return "";
                  },
-                 [](const SolverOptions& o) { return std::string(BackgroundMethodName(o.background.method)); }});
+                 [](const SolverOptions& o) {
+                   return std::string(BackgroundMethodName(o.background.method));
+                 }});
     k.push_back(IntKey("background.warmup_frames", SILMOCAP_FIELD(background.warmup_frames)));
-    k.push_back(DoubleKey("background.adaptation_rate", SILMOCAP_FIELD(background.adaptation_rate)));
-    k.push_back(DoubleKey("background.motion_threshold", SILMOCAP_FIELD(background.motion_threshold)));
+    k.push_back(
+        DoubleKey("background.adaptation_rate", SILMOCAP_FIELD(background.adaptation_rate)));
+    k.push_back(
+        DoubleKey("background.motion_threshold", SILMOCAP_FIELD(background.motion_threshold)));
     k.push_back(IntKey("background.update_guard_px", SILMOCAP_FIELD(background.update_guard_px)));
-    k.push_back(DoubleKey("background.stale_foreground_rate", SILMOCAP_FIELD(background.stale_foreground_rate)));
+    k.push_back(DoubleKey("background.stale_foreground_rate",
+                          SILMOCAP_FIELD(background.stale_foreground_rate)));
     k.push_back(BoolKey("background.warmup_spread", SILMOCAP_FIELD(background.warmup_spread)));
-    k.push_back(BoolKey("background.suppress_shadows", SILMOCAP_FIELD(background.suppress_shadows)));
-    k.push_back(DoubleKey("background.shadow_min_brightness", SILMOCAP_FIELD(background.shadow_min_brightness)));
-    k.push_back(DoubleKey("background.shadow_max_brightness", SILMOCAP_FIELD(background.shadow_max_brightness)));
-    k.push_back(DoubleKey("background.shadow_max_chroma_distance", SILMOCAP_FIELD(background.shadow_max_chroma_distance)));
-    k.push_back(DoubleKey("background.mog2_var_threshold", SILMOCAP_FIELD(background.mog2_var_threshold)));
-    k.push_back(DoubleKey("background.knn_dist2_threshold", SILMOCAP_FIELD(background.knn_dist2_threshold)));
+    k.push_back(
+        BoolKey("background.suppress_shadows", SILMOCAP_FIELD(background.suppress_shadows)));
+    k.push_back(DoubleKey("background.shadow_min_brightness",
+                          SILMOCAP_FIELD(background.shadow_min_brightness)));
+    k.push_back(DoubleKey("background.shadow_max_brightness",
+                          SILMOCAP_FIELD(background.shadow_max_brightness)));
+    k.push_back(DoubleKey("background.shadow_max_chroma_distance",
+                          SILMOCAP_FIELD(background.shadow_max_chroma_distance)));
+    k.push_back(
+        DoubleKey("background.mog2_var_threshold", SILMOCAP_FIELD(background.mog2_var_threshold)));
+    k.push_back(DoubleKey("background.knn_dist2_threshold",
+                          SILMOCAP_FIELD(background.knn_dist2_threshold)));
     k.push_back(DoubleKey("silhouette.threshold", SILMOCAP_FIELD(silhouette.threshold)));
     k.push_back(IntKey("silhouette.morph_radius_px", SILMOCAP_FIELD(silhouette.morph_radius_px)));
     k.push_back(BoolKey("silhouette.fill_holes", SILMOCAP_FIELD(silhouette.fill_holes)));
-    k.push_back(DoubleKey("silhouette.min_area_fraction", SILMOCAP_FIELD(silhouette.min_area_fraction)));
+    k.push_back(
+        DoubleKey("silhouette.min_area_fraction", SILMOCAP_FIELD(silhouette.min_area_fraction)));
     k.push_back(BoolKey("silhouette.track_previous", SILMOCAP_FIELD(silhouette.track_previous)));
     k.push_back(IntKey("fit2d.normalized_height_px", SILMOCAP_FIELD(fit2d.normalized_height_px)));
     k.push_back(IntKey("fit2d.angle_divisions", SILMOCAP_FIELD(fit2d.angle_divisions)));
     k.push_back(DoubleKey("fit2d.min_step_angle_deg", SILMOCAP_FIELD(fit2d.min_step_angle_deg)));
-    k.push_back(IntKey("fit2d.foreshortening_divisions", SILMOCAP_FIELD(fit2d.foreshortening_divisions)));
+    k.push_back(
+        IntKey("fit2d.foreshortening_divisions", SILMOCAP_FIELD(fit2d.foreshortening_divisions)));
     k.push_back(DoubleKey("fit2d.min_step_ratio", SILMOCAP_FIELD(fit2d.min_step_ratio)));
     k.push_back(IntKey("fit2d.min_corner_distance", SILMOCAP_FIELD(fit2d.min_corner_distance)));
-    k.push_back(DoubleKey("fit2d.min_corner_angle_diff_deg", SILMOCAP_FIELD(fit2d.min_corner_angle_diff_deg)));
+    k.push_back(DoubleKey("fit2d.min_corner_angle_diff_deg",
+                          SILMOCAP_FIELD(fit2d.min_corner_angle_diff_deg)));
     k.push_back(DoubleKey("fit2d.limits.neck_min_deg", SILMOCAP_FIELD(fit2d.limits.neck_min_deg)));
     k.push_back(DoubleKey("fit2d.limits.neck_max_deg", SILMOCAP_FIELD(fit2d.limits.neck_max_deg)));
-    k.push_back(DoubleKey("fit2d.limits.waist_min_deg", SILMOCAP_FIELD(fit2d.limits.waist_min_deg)));
-    k.push_back(DoubleKey("fit2d.limits.waist_max_deg", SILMOCAP_FIELD(fit2d.limits.waist_max_deg)));
+    k.push_back(
+        DoubleKey("fit2d.limits.waist_min_deg", SILMOCAP_FIELD(fit2d.limits.waist_min_deg)));
+    k.push_back(
+        DoubleKey("fit2d.limits.waist_max_deg", SILMOCAP_FIELD(fit2d.limits.waist_max_deg)));
     k.push_back(DoubleKey("fit2d.limits.hip_min_deg", SILMOCAP_FIELD(fit2d.limits.hip_min_deg)));
     k.push_back(DoubleKey("fit2d.limits.hip_max_deg", SILMOCAP_FIELD(fit2d.limits.hip_max_deg)));
     k.push_back(DoubleKey("fit2d.torso_depth_ratio", SILMOCAP_FIELD(fit2d.torso_depth_ratio)));
     k.push_back(BoolKey("fit2d.use_bitpacked", SILMOCAP_FIELD(fit2d.use_bitpacked)));
     k.push_back(IntKey("fit2d.min_arm_curve_rows", SILMOCAP_FIELD(fit2d.min_arm_curve_rows)));
-    k.push_back(DoubleKey("fit2d.max_merged_leg_fraction", SILMOCAP_FIELD(fit2d.max_merged_leg_fraction)));
+    k.push_back(
+        DoubleKey("fit2d.max_merged_leg_fraction", SILMOCAP_FIELD(fit2d.max_merged_leg_fraction)));
     k.push_back(IntKey("fit2d.refine_passes", SILMOCAP_FIELD(fit2d.refine_passes)));
     k.push_back(DoubleKey("fit2d.refine_step_deg", SILMOCAP_FIELD(fit2d.refine_step_deg)));
-    k.push_back(DoubleKey("fit2d.refine_translation_px", SILMOCAP_FIELD(fit2d.refine_translation_px)));
+    k.push_back(
+        DoubleKey("fit2d.refine_translation_px", SILMOCAP_FIELD(fit2d.refine_translation_px)));
     k.push_back(BoolKey("fit2d.orientation_prior", SILMOCAP_FIELD(fit2d.orientation_prior)));
-    k.push_back(BoolKey("fit2d.torso_width_from_rows", SILMOCAP_FIELD(fit2d.torso_width_from_rows)));
+    k.push_back(
+        BoolKey("fit2d.torso_width_from_rows", SILMOCAP_FIELD(fit2d.torso_width_from_rows)));
     // The lift's body is Table 1 scaled to a height (the paper assumes Table 1's proportions).
     k.push_back({"lift3d.body_height_m",
                  [](SolverOptions* o, const std::string& t) -> std::string {
@@ -117,7 +143,8 @@ const std::vector<Key>& Keys() {
                    return "";
                  },
                  [](const SolverOptions& o) { return DoubleText(o.lift3d.body.Height()); }});
-    k.push_back(DoubleKey("lift3d.torso_depth_ratio", SILMOCAP_FIELD(lift3d.body.torso_depth_ratio)));
+    k.push_back(
+        DoubleKey("lift3d.torso_depth_ratio", SILMOCAP_FIELD(lift3d.body.torso_depth_ratio)));
     k.push_back(DoubleKey("lift3d.in_plane_ratio", SILMOCAP_FIELD(lift3d.in_plane_ratio)));
     k.push_back({"lift3d.scale_source",
                  [](SolverOptions* o, const std::string& t) -> std::string {
@@ -126,7 +153,9 @@ const std::vector<Key>& Keys() {
                    o->lift3d.scale_source = *s;
                    return "";
                  },
-                 [](const SolverOptions& o) { return std::string(ScaleSourceName(o.lift3d.scale_source)); }});
+                 [](const SolverOptions& o) {
+                   return std::string(ScaleSourceName(o.lift3d.scale_source));
+                 }});
     k.push_back({"keyframes",
                  [](SolverOptions* o, const std::string& t) -> std::string {
                    StatusOr<KeyframeOptions> s = ParseKeyframeSpec(t);
@@ -142,7 +171,9 @@ const std::vector<Key>& Keys() {
                    o->interpolation = *m;
                    return "";
                  },
-                 [](const SolverOptions& o) { return std::string(InterpolationModeName(o.interpolation)); }});
+                 [](const SolverOptions& o) {
+                   return std::string(InterpolationModeName(o.interpolation));
+                 }});
     return k;
   }();
   return keys;

@@ -40,9 +40,13 @@ TEST(SolverKeys, EveryKeyIsUniqueAndPrefixed) {
     EXPECT_EQ(key.rfind("solver.", 0), 0u) << key;
     EXPECT_TRUE(seen.insert(key).second) << key;
   }
-  for (const char* expected : {"solver.silhouette.threshold", "solver.fit2d.angle_divisions",
-                               "solver.fit2d.min_step_angle_deg", "solver.fit2d.foreshortening_divisions",
-                               "solver.background.method", "solver.keyframes", "solver.interpolation"}) {
+  for (const char* expected : {"solver.silhouette.threshold",
+                               "solver.fit2d.angle_divisions",
+                               "solver.fit2d.min_step_angle_deg",
+                               "solver.fit2d.foreshortening_divisions",
+                               "solver.background.method",
+                               "solver.keyframes",
+                               "solver.interpolation"}) {
     EXPECT_EQ(seen.count(expected), 1u) << expected;
   }
 }
@@ -51,9 +55,11 @@ TEST(SolverKeys, ErrorsNameKeyValueAndConstraint) {
   SolverOptions o;
   const std::pair<std::pair<const char*, const char*>, const char*> cases[] = {
       {{"solver.x", "1"}, "unknown key 'solver.x'"},
-      {{"solver.fit2d.angle_divisions", "abc"}, "solver.fit2d.angle_divisions = 'abc': not an integer"},
+      {{"solver.fit2d.angle_divisions", "abc"},
+       "solver.fit2d.angle_divisions = 'abc': not an integer"},
       {{"solver.fit2d.angle_divisions", "0"}, "fit2d.angle_divisions = 0: must be >= 2"},
-      {{"solver.silhouette.threshold", "nan"}, "solver.silhouette.threshold = 'nan': not a finite number"},
+      {{"solver.silhouette.threshold", "nan"},
+       "solver.silhouette.threshold = 'nan': not a finite number"},
       {{"solver.silhouette.fill_holes", "yes"}, "not a boolean"},
       {{"solver.background.method", "vibe"}, "solver.background.method = 'vibe'"},
       {{"solver.keyframes", "every:x"}, "'x' is not an integer"},

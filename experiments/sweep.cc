@@ -1,10 +1,7 @@
 #include "experiments/sweep.h"
 
 #include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
-
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +9,9 @@
 #include <filesystem>
 #include <map>
 #include <thread>
+
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 
 #include "core/frame_records.h"
 #include "core/progress.h"
@@ -32,9 +32,13 @@ const std::vector<std::string>& RowMetrics() {
   static const std::vector<std::string> metrics = [] {
     std::vector<std::string> m = {"frames", "keyframes", "input_ratio"};
     for (const char* method : {"ours", "ours_auto", "taylor"}) {
-      for (const char* metric : {"inputs", "mpjae_deg.mean", "keyframes.mpjae_deg.mean",
-                                 "joint2d_err_pct_height.median", "pa_mpjpe_pct_height.mean",
-                                 "pck_0.05", "time_ms_per_frame"}) {
+      for (const char* metric : {"inputs",
+                                 "mpjae_deg.mean",
+                                 "keyframes.mpjae_deg.mean",
+                                 "joint2d_err_pct_height.median",
+                                 "pa_mpjpe_pct_height.mean",
+                                 "pck_0.05",
+                                 "time_ms_per_frame"}) {
         m.push_back(fmt::format("methods.{}.{}", method, metric));
       }
     }
@@ -65,7 +69,9 @@ bool ValueLess(const std::string& a, const std::string& b) {
   return a < b;
 }
 
-Status ScalarOrError(const YAML::Node& n, const std::string& where, const std::string& key,
+Status ScalarOrError(const YAML::Node& n,
+                     const std::string& where,
+                     const std::string& key,
                      std::string* out) {
   if (!n.IsScalar()) {
     return InvalidArgument("{}:{}: {}: expected a single value", where, n.Mark().line + 1, key);
@@ -96,7 +102,8 @@ StatusOr<SweepSpec> LoadSweepFile(const std::string& path) {
   } catch (const YAML::Exception& e) {
     return DataLoss("{}:{}: malformed YAML: {}", path, e.mark.line + 1, e.msg);
   }
-  if (!root.IsMap()) return InvalidArgument("{}: expected a mapping (name, sequences, grid, list)", path);
+  if (!root.IsMap())
+    return InvalidArgument("{}: expected a mapping (name, sequences, grid, list)", path);
   try {
     for (auto it = root.begin(); it != root.end(); ++it) {
       const std::string key = it->first.as<std::string>();
@@ -106,7 +113,8 @@ StatusOr<SweepSpec> LoadSweepFile(const std::string& path) {
         SILMOCAP_RETURN_IF_ERROR(ScalarOrError(value, path, key, &spec.name));
       } else if (key == "sequences") {
         if (!value.IsSequence() || value.size() == 0) {
-          return InvalidArgument("{}:{}: sequences: expected a non-empty list of config files", path, line);
+          return InvalidArgument(
+              "{}:{}: sequences: expected a non-empty list of config files", path, line);
         }
         for (const YAML::Node& s : value) {
           std::string file;
@@ -114,7 +122,8 @@ StatusOr<SweepSpec> LoadSweepFile(const std::string& path) {
           spec.sequences.push_back(file);
         }
       } else if (key == "set") {
-        if (!value.IsMap()) return InvalidArgument("{}:{}: set: expected a mapping key: value", path, line);
+        if (!value.IsMap())
+          return InvalidArgument("{}:{}: set: expected a mapping key: value", path, line);
         for (auto s = value.begin(); s != value.end(); ++s) {
           std::string v;
           const std::string k = s->first.as<std::string>();
@@ -122,12 +131,15 @@ StatusOr<SweepSpec> LoadSweepFile(const std::string& path) {
           spec.fixed.emplace_back(k, v);
         }
       } else if (key == "grid") {
-        if (!value.IsMap()) return InvalidArgument("{}:{}: grid: expected a mapping key: [values]", path, line);
+        if (!value.IsMap())
+          return InvalidArgument("{}:{}: grid: expected a mapping key: [values]", path, line);
         for (auto g = value.begin(); g != value.end(); ++g) {
           const std::string k = g->first.as<std::string>();
           if (!g->second.IsSequence() || g->second.size() == 0) {
-            return InvalidArgument("{}:{}: grid.{}: expected a non-empty list of values", path,
-                                   g->first.Mark().line + 1, k);
+            return InvalidArgument("{}:{}: grid.{}: expected a non-empty list of values",
+                                   path,
+                                   g->first.Mark().line + 1,
+                                   k);
           }
           std::vector<std::string> values;
           for (const YAML::Node& v : g->second) {
@@ -138,10 +150,12 @@ StatusOr<SweepSpec> LoadSweepFile(const std::string& path) {
           spec.grid.emplace_back(k, values);
         }
       } else if (key == "list") {
-        if (!value.IsSequence()) return InvalidArgument("{}:{}: list: expected a list of mappings", path, line);
+        if (!value.IsSequence())
+          return InvalidArgument("{}:{}: list: expected a list of mappings", path, line);
         for (const YAML::Node& p : value) {
           if (!p.IsMap()) {
-            return InvalidArgument("{}:{}: list[]: expected a mapping key: value", path, p.Mark().line + 1);
+            return InvalidArgument(
+                "{}:{}: list[]: expected a mapping key: value", path, p.Mark().line + 1);
           }
           std::vector<std::pair<std::string, std::string>> point;
           for (auto kv = p.begin(); kv != p.end(); ++kv) {
@@ -153,14 +167,15 @@ StatusOr<SweepSpec> LoadSweepFile(const std::string& path) {
           spec.list.push_back(point);
         }
       } else {
-        return InvalidArgument("{}:{}: {}: unknown key (expected name, sequences, set, grid, list)",
-                               path, line, key);
+        return InvalidArgument(
+            "{}:{}: {}: unknown key (expected name, sequences, set, grid, list)", path, line, key);
       }
     }
   } catch (const YAML::Exception& e) {
     return DataLoss("{}:{}: {}", path, e.mark.line + 1, e.msg);
   }
-  if (spec.sequences.empty()) return InvalidArgument("{}: sequences: missing (at least one base config)", path);
+  if (spec.sequences.empty())
+    return InvalidArgument("{}: sequences: missing (at least one base config)", path);
   return spec;
 }
 
@@ -216,7 +231,8 @@ StatusOr<std::vector<SweepRunPlan>> PlanSweep(const SweepSpec& spec, const std::
       plan.swept = point;
       plan.config_path = (out / "configs" / (plan.hash + ".yaml")).string();
       plan.run_dir = (out / "runs" / plan.hash).string();
-      if (std::find(seen.begin(), seen.end(), plan.hash) != seen.end()) continue;  // duplicate point
+      if (std::find(seen.begin(), seen.end(), plan.hash) != seen.end())
+        continue;  // duplicate point
       seen.push_back(plan.hash);
       if (!fs::exists(plan.config_path, ec)) {
         SILMOCAP_RETURN_IF_ERROR(WriteResolvedConfig(config, SourceDir(), plan.config_path));
@@ -235,8 +251,10 @@ bool RunFinished(const std::string& run_dir) {
 }
 
 // Starts `silmocap run` for one plan; stdout/stderr go to DIR/logs/<hash>.log. Returns the pid.
-StatusOr<pid_t> StartRun(const SweepRunPlan& plan, const std::string& binary,
-                         const std::string& cache_dir, const std::string& log_path) {
+StatusOr<pid_t> StartRun(const SweepRunPlan& plan,
+                         const std::string& binary,
+                         const std::string& cache_dir,
+                         const std::string& log_path) {
   const std::string tmp = plan.run_dir + kTmpSuffix;
   std::error_code ec;
   fs::remove_all(tmp, ec);  // a leftover from a killed sweep: redo the run from scratch
@@ -296,8 +314,9 @@ StatusOr<SweepResult> RunSweep(const SweepSpec& spec, const SweepOptions& option
   }
   std::error_code ec;
   fs::create_directories(fs::path(options.out_dir) / "logs", ec);
-  const int jobs = options.jobs > 0 ? options.jobs
-                                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   Progress bar("sweep " + spec.name, static_cast<int64_t>(todo.size()), false);
   std::map<pid_t, const SweepRunPlan*> running;
   std::vector<std::string> failures;
@@ -377,7 +396,8 @@ Status AggregateSweep(const SweepSpec& spec, const std::string& out_dir) {
   std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
     if (a.sequence != b.sequence) return a.sequence < b.sequence;
     for (size_t i = 0; i < a.swept_values.size(); ++i) {
-      if (a.swept_values[i] != b.swept_values[i]) return ValueLess(a.swept_values[i], b.swept_values[i]);
+      if (a.swept_values[i] != b.swept_values[i])
+        return ValueLess(a.swept_values[i], b.swept_values[i]);
     }
     return a.run < b.run;
   });
@@ -392,10 +412,13 @@ Status AggregateSweep(const SweepSpec& spec, const std::string& out_dir) {
   }
   csv += "\n";
   std::string md = fmt::format("# Sweep {}\n\n{} finished runs (from {}/runs).\n\n| sequence |",
-                               spec.name, rows.size(), out_dir);
+                               spec.name,
+                               rows.size(),
+                               out_dir);
   for (const std::string& k : swept) md += " " + k + " |";
-  md += " ours inputs | ours MPJAE (deg) | ours 2D err (% h) | taylor MPJAE (deg) | "
-        "time/frame (ms) |\n|---|";
+  md +=
+      " ours inputs | ours MPJAE (deg) | ours 2D err (% h) | taylor MPJAE (deg) | "
+      "time/frame (ms) |\n|---|";
   for (size_t i = 0; i < swept.size() + 5; ++i) md += "---:|";
   md += "\n";
   auto metric = [](const Row& r, const std::string& name) {
@@ -403,7 +426,9 @@ Status AggregateSweep(const SweepSpec& spec, const std::string& out_dir) {
     const size_t i = std::find(names.begin(), names.end(), name) - names.begin();
     return i < r.metrics.size() ? r.metrics[i] : NAN;
   };
-  auto fixed = [](double v, int d) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, d) : "-"; };
+  auto fixed = [](double v, int d) {
+    return std::isfinite(v) ? fmt::format("{:.{}f}", v, d) : "-";
+  };
   for (const Row& r : rows) {
     csv += r.run;
     csv += ',';
@@ -419,7 +444,8 @@ Status AggregateSweep(const SweepSpec& spec, const std::string& out_dir) {
     csv += "\n";
     md += "| " + r.sequence + " |";
     for (const std::string& v : r.swept_values) md += " " + v + " |";
-    md += fmt::format(" {} | {} | {} | {} | {} |\n", fixed(metric(r, "methods.ours.inputs"), 0),
+    md += fmt::format(" {} | {} | {} | {} | {} |\n",
+                      fixed(metric(r, "methods.ours.inputs"), 0),
                       fixed(metric(r, "methods.ours.mpjae_deg.mean"), 2),
                       fixed(metric(r, "methods.ours.joint2d_err_pct_height.median"), 2),
                       fixed(metric(r, "methods.taylor.mpjae_deg.mean"), 2),

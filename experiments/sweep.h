@@ -27,8 +27,8 @@ namespace silmocap {
 
 struct SweepSpec {
   std::string name = "sweep";
-  std::vector<std::string> sequences;                           // base config files
-  std::vector<std::pair<std::string, std::string>> fixed;       // `set:` overrides
+  std::vector<std::string> sequences;                      // base config files
+  std::vector<std::pair<std::string, std::string>> fixed;  // `set:` overrides
   std::vector<std::pair<std::string, std::vector<std::string>>> grid;
   std::vector<std::vector<std::pair<std::string, std::string>>> list;
   // The swept keys (grid keys, then keys that appear in list points), in order.
@@ -39,25 +39,25 @@ struct SweepSpec {
 StatusOr<SweepSpec> LoadSweepFile(const std::string& path);
 
 struct SweepRunPlan {
-  std::string hash;         // config hash = run folder name
-  std::string config_path;  // DIR/configs/<hash>.yaml
-  std::string run_dir;      // DIR/runs/<hash>
-  std::string sequence;     // base config name
+  std::string hash;                                        // config hash = run folder name
+  std::string config_path;                                 // DIR/configs/<hash>.yaml
+  std::string run_dir;                                     // DIR/runs/<hash>
+  std::string sequence;                                    // base config name
   std::vector<std::pair<std::string, std::string>> swept;  // key -> value of this point
 };
 
 struct SweepOptions {
-  std::string out_dir;            // required
-  int jobs = 0;                   // parallel runs; 0 = the number of cores
-  std::string silmocap_binary;    // "" = this process's executable (/proc/self/exe)
-  std::string cache_dir;          // "" = <source>/results/cache (shared by all runs)
+  std::string out_dir;          // required
+  int jobs = 0;                 // parallel runs; 0 = the number of cores
+  std::string silmocap_binary;  // "" = this process's executable (/proc/self/exe)
+  std::string cache_dir;        // "" = <source>/results/cache (shared by all runs)
   bool show_progress = true;
   Status Validate() const;
 };
 
 struct SweepResult {
   int planned = 0;
-  int skipped = 0;   // already finished before this invocation
+  int skipped = 0;  // already finished before this invocation
   int ran = 0;
   int failed = 0;
   std::vector<SweepRunPlan> runs;

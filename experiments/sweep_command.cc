@@ -1,7 +1,7 @@
 // `silmocap sweep SWEEP.yaml --out DIR [--jobs N] [--aggregate-only]`.
-#include <CLI/CLI.hpp>
-
 #include <cstdio>
+
+#include <CLI/CLI.hpp>
 
 #include "experiments/commands.h"
 #include "experiments/sweep.h"
@@ -9,8 +9,9 @@
 namespace silmocap {
 
 void AddSweepCommand(CLI::App& app, int* exit_code) {
-  auto* cmd = app.add_subcommand("sweep", "Run a parameter sweep (one `silmocap run` per point, "
-                                          "resumable) and aggregate sweep.csv / sweep.md");
+  auto* cmd = app.add_subcommand("sweep",
+                                 "Run a parameter sweep (one `silmocap run` per point, "
+                                 "resumable) and aggregate sweep.csv / sweep.md");
   struct Args {
     std::string file;
     SweepOptions options;
@@ -19,7 +20,8 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<Args>();
   cmd->add_option("sweep", args->file, "sweep file (YAML)")->required();
   cmd->add_option("--out", args->options.out_dir, "sweep folder")->required();
-  cmd->add_option("--jobs", args->options.jobs, "parallel runs (0 = all cores)")->capture_default_str();
+  cmd->add_option("--jobs", args->options.jobs, "parallel runs (0 = all cores)")
+      ->capture_default_str();
   cmd->add_option("--cache", args->options.cache_dir, "render cache (default results/cache)");
   cmd->add_flag("--aggregate-only", args->aggregate_only, "only rebuild sweep.csv / sweep.md");
   cmd->callback([args, exit_code]() {
@@ -42,7 +44,10 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
       return;
     }
     std::printf("sweep %s: %d runs planned, %d already finished, %d ran -> %s/sweep.csv\n",
-                spec->name.c_str(), result->planned, result->skipped, result->ran,
+                spec->name.c_str(),
+                result->planned,
+                result->skipped,
+                result->ran,
                 args->options.out_dir.c_str());
     *exit_code = 0;
   });

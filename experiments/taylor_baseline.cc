@@ -12,8 +12,8 @@ StatusOr<TaylorBaselineResult> RunTaylorBaseline(const std::vector<Frame2d>& fra
   key_frames.reserve(keyframe_indices.size());
   for (int index : keyframe_indices) {
     if (index < 0 || index >= static_cast<int>(frames2d.size())) {
-      return InvalidArgument("taylor baseline: key frame index {} outside [0, {})", index,
-                             frames2d.size());
+      return InvalidArgument(
+          "taylor baseline: key frame index {} outside [0, {})", index, frames2d.size());
     }
     key_frames.push_back(frames2d[index].frame);
   }

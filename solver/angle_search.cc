@@ -12,7 +12,9 @@ Status IntervalSearchOptions::Validate() const {
   return Status::Ok();
 }
 
-IntervalSearchSummary SearchInterval(double start, double end, const IntervalSearchOptions& options,
+IntervalSearchSummary SearchInterval(double start,
+                                     double end,
+                                     const IntervalSearchOptions& options,
                                      const std::function<double(double)>& score) {
   SILMOCAP_CHECK(options.Validate().ok());
   SILMOCAP_CHECK(start < end);
@@ -64,7 +66,8 @@ IntervalSearchSummary SearchInterval(double start, double end, const IntervalSea
   return summary;
 }
 
-IntervalSearchSummary SearchAngle(double start_deg, double end_deg,
+IntervalSearchSummary SearchAngle(double start_deg,
+                                  double end_deg,
                                   const IntervalSearchOptions& options,
                                   const std::function<double(double)>& score) {
   return SearchInterval(start_deg, end_deg, options, score);

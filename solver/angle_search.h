@@ -30,7 +30,8 @@ struct IntervalSearchSummary {
 // Algorithm 1 over [start, end] (degrees; start < end): `score(angle)` draws the hypothesis and
 // returns its similarity. The lost comparison glyph of the inner loop
 // (`while angleForBodyPart ? angForEnd`) is read as <=, so both interval ends are tried.
-IntervalSearchSummary SearchAngle(double start_deg, double end_deg,
+IntervalSearchSummary SearchAngle(double start_deg,
+                                  double end_deg,
                                   const IntervalSearchOptions& options,
                                   const std::function<double(double)>& score);
 
@@ -40,7 +41,9 @@ IntervalSearchSummary SearchRatio(const IntervalSearchOptions& options,
                                   const std::function<double(double)>& score);
 
 // The shared loop of both algorithms, over [start, end].
-IntervalSearchSummary SearchInterval(double start, double end, const IntervalSearchOptions& options,
+IntervalSearchSummary SearchInterval(double start,
+                                     double end,
+                                     const IntervalSearchOptions& options,
                                      const std::function<double(double)>& score);
 
 }  // namespace silmocap

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
+#include <vector>
+
 #include <opencv2/core.hpp>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/background_segm.hpp>
-#include <utility>
-#include <vector>
 
 #include "solver/frame_source.h"
 
@@ -22,10 +23,7 @@ constexpr int kMaxWarmupFrames = 1000;
 
 // A read-only OpenCV header over an ImageRgb8 (no copy).
 cv::Mat WrapRgb(const ImageRgb8& image) {
-  return cv::Mat(image.height,
-                 image.width,
-                 CV_8UC3,
-                 const_cast<uint8_t*>(image.pixels.data()));
+  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<uint8_t*>(image.pixels.data()));
 }
 
 ImageRgb8 ToImageRgb8(const cv::Mat& rgb) {
@@ -40,11 +38,8 @@ ImageRgb8 ToImageRgb8(const cv::Mat& rgb) {
 // it is one fused pass with OpenCV's universal intrinsics (16 pixels per step,
 // exact integer arithmetic) instead of a chain of absdiff / convertTo /
 // multiply / transform / compare passes, which measured ~2x slower here.
-void DistanceMaskRow(const uint8_t* a,
-                     const uint8_t* b,
-                     uint8_t* mask,
-                     int n,
-                     uint32_t threshold2) {
+void DistanceMaskRow(
+    const uint8_t* a, const uint8_t* b, uint8_t* mask, int n, uint32_t threshold2) {
   int i = 0;
 #if CV_SIMD128
   const cv::v_uint32x4 limit = cv::v_setall_u32(threshold2);
@@ -82,36 +77,24 @@ void DistanceMaskRow(const uint8_t* a,
     const int dr = a[3 * i] - b[3 * i];
     const int dg = a[3 * i + 1] - b[3 * i + 1];
     const int db = a[3 * i + 2] - b[3 * i + 2];
-    mask[i] = static_cast<uint32_t>(dr * dr + dg * dg + db * db) > threshold2
-                  ? 255
-                  : 0;
+    mask[i] = static_cast<uint32_t>(dr * dr + dg * dg + db * db) > threshold2 ? 255 : 0;
   }
 }
 
 // mask (8UC1, allocated if needed) = 255 where the Euclidean RGB distance
 // between `a` and `b` (8UC3, same size) exceeds `threshold` (0..442).
-void ColourDistanceMask(const cv::Mat& a,
-                        const cv::Mat& b,
-                        double threshold,
-                        cv::Mat* mask) {
+void ColourDistanceMask(const cv::Mat& a, const cv::Mat& b, double threshold, cv::Mat* mask) {
   mask->create(a.rows, a.cols, CV_8UC1);
   // d > threshold  <=>  d^2 > floor(threshold^2) for integer d^2.
-  const uint32_t threshold2 =
-      static_cast<uint32_t>(std::floor(threshold * threshold));
+  const uint32_t threshold2 = static_cast<uint32_t>(std::floor(threshold * threshold));
   if (a.isContinuous() && b.isContinuous() && mask->isContinuous()) {
-    DistanceMaskRow(a.ptr<uint8_t>(),
-                    b.ptr<uint8_t>(),
-                    mask->ptr<uint8_t>(),
-                    a.rows * a.cols,
-                    threshold2);
+    DistanceMaskRow(
+        a.ptr<uint8_t>(), b.ptr<uint8_t>(), mask->ptr<uint8_t>(), a.rows * a.cols, threshold2);
     return;
   }
   for (int y = 0; y < a.rows; ++y) {
-    DistanceMaskRow(a.ptr<uint8_t>(y),
-                    b.ptr<uint8_t>(y),
-                    mask->ptr<uint8_t>(y),
-                    a.cols,
-                    threshold2);
+    DistanceMaskRow(
+        a.ptr<uint8_t>(y), b.ptr<uint8_t>(y), mask->ptr<uint8_t>(y), a.cols, threshold2);
   }
 }
 
@@ -137,8 +120,7 @@ void SuppressShadows(const cv::Mat& frame,
       const int bs = b[3 * x] + b[3 * x + 1] + b[3 * x + 2];
       if (bs < kMinBackgroundSum || fs == 0) continue;
       const double ratio = static_cast<double>(fs) / bs;
-      if (ratio < o.shadow_min_brightness || ratio > o.shadow_max_brightness)
-        continue;
+      if (ratio < o.shadow_min_brightness || ratio > o.shadow_max_brightness) continue;
       double chroma = 0.0;
       for (int c = 0; c < 3; ++c) {
         chroma = std::max(chroma,
@@ -150,24 +132,18 @@ void SuppressShadows(const cv::Mat& frame,
   }
 }
 
-Status CheckFrame(const ImageRgb8& frame,
-                  int width,
-                  int height,
-                  const char* what) {
-  if (frame.empty() || frame.pixels.size() != static_cast<size_t>(frame.width) *
-                                                  frame.height * 3) {
-    return InvalidArgument(
-        "background {}: frame is empty or its pixel buffer has the wrong size",
-        what);
+Status CheckFrame(const ImageRgb8& frame, int width, int height, const char* what) {
+  if (frame.empty() || frame.pixels.size() != static_cast<size_t>(frame.width) * frame.height * 3) {
+    return InvalidArgument("background {}: frame is empty or its pixel buffer has the wrong size",
+                           what);
   }
   if (width > 0 && (frame.width != width || frame.height != height)) {
-    return InvalidArgument(
-        "background {}: frame size {}x{} differs from the warm-up's {}x{}",
-        what,
-        frame.width,
-        frame.height,
-        width,
-        height);
+    return InvalidArgument("background {}: frame size {}x{} differs from the warm-up's {}x{}",
+                           what,
+                           frame.width,
+                           frame.height,
+                           width,
+                           height);
   }
   return Status::Ok();
 }
@@ -178,13 +154,11 @@ Status CheckFrame(const ImageRgb8& frame,
 // not foreground.
 class AdaptiveModel final : public BackgroundModel {
  public:
-  explicit AdaptiveModel(const BackgroundOptions& options)
-      : options_(options) {}
+  explicit AdaptiveModel(const BackgroundOptions& options) : options_(options) {}
 
   Status Learn(const ImageRgb8& frame) override {
     if (initialized_) {
-      return FailedPrecondition(
-          "background: Learn called after the first Apply");
+      return FailedPrecondition("background: Learn called after the first Apply");
     }
     SILMOCAP_RETURN_IF_ERROR(CheckFrame(frame, width_, height_, "warm-up"));
     if (static_cast<int>(warmup_.size()) >= options_.warmup_frames) {
@@ -198,17 +172,14 @@ class AdaptiveModel final : public BackgroundModel {
     return Status::Ok();
   }
 
-  StatusOr<ImageGray8> Apply(const ImageRgb8& frame,
-                             double threshold) override {
+  StatusOr<ImageGray8> Apply(const ImageRgb8& frame, double threshold) override {
     if (!initialized_ && warmup_.empty()) {
-      return FailedPrecondition(
-          "background: Apply before any warm-up frame was learned");
+      return FailedPrecondition("background: Apply before any warm-up frame was learned");
     }
     SILMOCAP_RETURN_IF_ERROR(CheckFrame(frame, width_, height_, "frame"));
     if (!(threshold >= 0.0 && threshold <= kMaxColourDistance)) {
-      return InvalidArgument("silhouette.threshold = {}: must be in [0, {}]",
-                             threshold,
-                             kMaxColourDistance);
+      return InvalidArgument(
+          "silhouette.threshold = {}: must be in [0, {}]", threshold, kMaxColourDistance);
     }
     ImageGray8 out(width_, height_);
     try {
@@ -231,10 +202,8 @@ class AdaptiveModel final : public BackgroundModel {
       // both of the two previous frames. Until two previous frames exist
       // nothing is known, so nothing adapts.
       if (previous_count_ >= 2) {
-        ColourDistanceMask(
-            image, previous1_, options_.motion_threshold, &moving_);
-        ColourDistanceMask(
-            image, previous2_, options_.motion_threshold, &moving2_);
+        ColourDistanceMask(image, previous1_, options_.motion_threshold, &moving_);
+        ColourDistanceMask(image, previous2_, options_.motion_threshold, &moving2_);
         cv::bitwise_and(moving_, moving2_, moving_);
         // Interpretation of "B adapts where no motion is seen": also not where
         // the frame is foreground (nor within update_guard_px of it), so that
@@ -242,23 +211,19 @@ class AdaptiveModel final : public BackgroundModel {
         if (options_.update_guard_px > 0) {
           const int size = 2 * options_.update_guard_px + 1;
           cv::dilate(
-              foreground,
-              guard_,
-              cv::getStructuringElement(cv::MORPH_RECT, cv::Size(size, size)));
+              foreground, guard_, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(size, size)));
         } else {
           foreground.copyTo(guard_);
         }
         cv::bitwise_or(moving_, guard_, update_);
         cv::bitwise_not(update_, update_);
-        cv::accumulateWeighted(
-            image, background32_, options_.adaptation_rate, update_);
+        cv::accumulateWeighted(image, background32_, options_.adaptation_rate, update_);
         if (options_.stale_foreground_rate > 0.0) {
           // Foreground without motion: a ghost of a wrong initial background
           // (or a performer standing still) fades at the slower rate.
           cv::bitwise_not(moving_, moving_);
           cv::bitwise_and(moving_, guard_, update_);
-          cv::accumulateWeighted(
-              image, background32_, options_.stale_foreground_rate, update_);
+          cv::accumulateWeighted(image, background32_, options_.stale_foreground_rate, update_);
         }
         background32_.convertTo(background8_, CV_8UC3);
       }
@@ -294,8 +259,7 @@ class AdaptiveModel final : public BackgroundModel {
       // neither neighbour t-1 nor t+1 (the same three frames, centred).
       std::vector<cv::Mat> changed(n - 1);
       for (int t = 0; t + 1 < n; ++t) {
-        ColourDistanceMask(
-            warmup_[t], warmup_[t + 1], options_.motion_threshold, &changed[t]);
+        ColourDistanceMask(warmup_[t], warmup_[t + 1], options_.motion_threshold, &changed[t]);
       }
       for (int t = 0; t < n; ++t) {
         cv::Mat moving = cv::Mat::zeros(height_, width_, CV_8UC1);
@@ -304,8 +268,7 @@ class AdaptiveModel final : public BackgroundModel {
         cv::bitwise_not(moving, is_static[t]);
       }
     } else {
-      for (int t = 0; t < n; ++t)
-        is_static[t] = cv::Mat(height_, width_, CV_8UC1, cv::Scalar(255));
+      for (int t = 0; t < n; ++t) is_static[t] = cv::Mat(height_, width_, CV_8UC1, cv::Scalar(255));
     }
     cv::Mat background(height_, width_, CV_8UC3);
     cv::parallel_for_(cv::Range(0, height_), [&](const cv::Range& rows) {
@@ -380,11 +343,9 @@ class OpenCvModel final : public BackgroundModel {
     return Status::Ok();
   }
 
-  StatusOr<ImageGray8> Apply(const ImageRgb8& frame,
-                             double /*threshold*/) override {
+  StatusOr<ImageGray8> Apply(const ImageRgb8& frame, double /*threshold*/) override {
     if (!learned_) {
-      return FailedPrecondition(
-          "background: Apply before any warm-up frame was learned");
+      return FailedPrecondition("background: Apply before any warm-up frame was learned");
     }
     SILMOCAP_RETURN_IF_ERROR(CheckFrame(frame, width_, height_, "frame"));
     ImageGray8 out(width_, height_);
@@ -436,67 +397,53 @@ StatusOr<BackgroundMethod> ParseBackgroundMethod(std::string_view name) {
                              BackgroundMethod::kKnn}) {
     if (BackgroundMethodName(m) == name) return m;
   }
-  return InvalidArgument(
-      "background.method = '{}': must be one of collins, median, mog2, knn",
-      name);
+  return InvalidArgument("background.method = '{}': must be one of collins, median, mog2, knn",
+                         name);
 }
 
 Status BackgroundOptions::Validate() const {
   if (BackgroundMethodName(method) == "unknown") {
-    return InvalidArgument("background.method = {}: not a known method",
-                           static_cast<int>(method));
+    return InvalidArgument("background.method = {}: not a known method", static_cast<int>(method));
   }
   if (warmup_frames < 3 || warmup_frames > kMaxWarmupFrames) {
-    return InvalidArgument("background.warmup_frames = {}: must be in [3, {}]",
-                           warmup_frames,
-                           kMaxWarmupFrames);
+    return InvalidArgument(
+        "background.warmup_frames = {}: must be in [3, {}]", warmup_frames, kMaxWarmupFrames);
   }
   if (!(adaptation_rate > 0.0 && adaptation_rate <= 1.0)) {
-    return InvalidArgument("background.adaptation_rate = {}: must be in (0, 1]",
-                           adaptation_rate);
+    return InvalidArgument("background.adaptation_rate = {}: must be in (0, 1]", adaptation_rate);
   }
   if (!(motion_threshold >= 0.0 && motion_threshold <= kMaxColourDistance)) {
-    return InvalidArgument(
-        "background.motion_threshold = {}: must be in [0, {}]",
-        motion_threshold,
-        kMaxColourDistance);
+    return InvalidArgument("background.motion_threshold = {}: must be in [0, {}]",
+                           motion_threshold,
+                           kMaxColourDistance);
   }
   if (update_guard_px < 0 || update_guard_px > 100) {
-    return InvalidArgument(
-        "background.update_guard_px = {}: must be in [0, 100]",
-        update_guard_px);
+    return InvalidArgument("background.update_guard_px = {}: must be in [0, 100]", update_guard_px);
   }
   if (!(stale_foreground_rate >= 0.0 && stale_foreground_rate < 1.0)) {
-    return InvalidArgument(
-        "background.stale_foreground_rate = {}: must be in [0, 1)",
-        stale_foreground_rate);
+    return InvalidArgument("background.stale_foreground_rate = {}: must be in [0, 1)",
+                           stale_foreground_rate);
   }
   if (!(shadow_min_brightness > 0.0 && shadow_min_brightness < 1.0)) {
-    return InvalidArgument(
-        "background.shadow_min_brightness = {}: must be in (0, 1)",
-        shadow_min_brightness);
+    return InvalidArgument("background.shadow_min_brightness = {}: must be in (0, 1)",
+                           shadow_min_brightness);
   }
-  if (!(shadow_max_brightness >= shadow_min_brightness &&
-        shadow_max_brightness < 1.0)) {
+  if (!(shadow_max_brightness >= shadow_min_brightness && shadow_max_brightness < 1.0)) {
     return InvalidArgument(
         "background.shadow_max_brightness = {}: must be in "
         "[shadow_min_brightness = {}, 1)",
         shadow_max_brightness,
         shadow_min_brightness);
   }
-  if (!(shadow_max_chroma_distance >= 0.0 &&
-        shadow_max_chroma_distance <= 1.0)) {
-    return InvalidArgument(
-        "background.shadow_max_chroma_distance = {}: must be in [0, 1]",
-        shadow_max_chroma_distance);
+  if (!(shadow_max_chroma_distance >= 0.0 && shadow_max_chroma_distance <= 1.0)) {
+    return InvalidArgument("background.shadow_max_chroma_distance = {}: must be in [0, 1]",
+                           shadow_max_chroma_distance);
   }
   if (!(mog2_var_threshold > 0.0 && std::isfinite(mog2_var_threshold))) {
-    return InvalidArgument("background.mog2_var_threshold = {}: must be > 0",
-                           mog2_var_threshold);
+    return InvalidArgument("background.mog2_var_threshold = {}: must be > 0", mog2_var_threshold);
   }
   if (!(knn_dist2_threshold > 0.0 && std::isfinite(knn_dist2_threshold))) {
-    return InvalidArgument("background.knn_dist2_threshold = {}: must be > 0",
-                           knn_dist2_threshold);
+    return InvalidArgument("background.knn_dist2_threshold = {}: must be > 0", knn_dist2_threshold);
   }
   return Status::Ok();
 }
@@ -504,8 +451,7 @@ Status BackgroundOptions::Validate() const {
 StatusOr<std::unique_ptr<BackgroundModel>> BackgroundModel::Create(
     const BackgroundOptions& options) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
-  if (options.method == BackgroundMethod::kCollins ||
-      options.method == BackgroundMethod::kMedian) {
+  if (options.method == BackgroundMethod::kCollins || options.method == BackgroundMethod::kMedian) {
     return std::unique_ptr<BackgroundModel>(new AdaptiveModel(options));
   }
   try {
@@ -517,12 +463,9 @@ StatusOr<std::unique_ptr<BackgroundModel>> BackgroundModel::Create(
   }
 }
 
-StatusOr<int> LearnBackground(FrameSource& source,
-                              int warmup_frames,
-                              BackgroundModel* model) {
+StatusOr<int> LearnBackground(FrameSource& source, int warmup_frames, BackgroundModel* model) {
   if (warmup_frames < 1) {
-    return InvalidArgument("background.warmup_frames = {}: must be >= 1",
-                           warmup_frames);
+    return InvalidArgument("background.warmup_frames = {}: must be >= 1", warmup_frames);
   }
   if (source.position() != 0) SILMOCAP_RETURN_IF_ERROR(source.Rewind());
   ImageRgb8 frame;
@@ -535,8 +478,7 @@ StatusOr<int> LearnBackground(FrameSource& source,
     ++learned;
   }
   if (learned == 0) {
-    return FailedPrecondition("{}: no frames to learn the background from",
-                              source.description());
+    return FailedPrecondition("{}: no frames to learn the background from", source.description());
   }
   SILMOCAP_RETURN_IF_ERROR(source.Rewind());
   return learned;
@@ -551,8 +493,7 @@ StatusOr<int> LearnBackground(FrameSource& source,
   }
   SILMOCAP_ASSIGN_OR_RETURN(const int total, CountFrames(source));
   if (total == 0) {
-    return FailedPrecondition("{}: no frames to learn the background from",
-                              source.description());
+    return FailedPrecondition("{}: no frames to learn the background from", source.description());
   }
   const int wanted = std::min(total, options.warmup_frames);
   ImageRgb8 frame;
@@ -562,14 +503,12 @@ StatusOr<int> LearnBackground(FrameSource& source,
     if (!more) break;  // shorter on the second reading: learn what there is
     // Frame `learned` of the warm-up is source frame
     // round(learned * (total - 1) / (wanted - 1)): first and last included.
-    const int target =
-        wanted == 1
-            ? 0
-            : static_cast<int>(std::lround(static_cast<double>(learned) *
-                                           (total - 1) / (wanted - 1)));
+    const int target = wanted == 1 ? 0
+                                   : static_cast<int>(std::lround(static_cast<double>(learned) *
+                                                                  (total - 1) / (wanted - 1)));
     if (index != target) continue;
-    SILMOCAP_RETURN_IF_ERROR(model->Learn(frame).WithContext(
-        fmt::format("{}, frame {}", source.description(), index)));
+    SILMOCAP_RETURN_IF_ERROR(
+        model->Learn(frame).WithContext(fmt::format("{}, frame {}", source.description(), index)));
     ++learned;
   }
   SILMOCAP_RETURN_IF_ERROR(source.Rewind());

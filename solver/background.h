@@ -14,8 +14,7 @@ namespace silmocap {
 class FrameSource;
 
 enum class BackgroundMethod { kCollins, kMedian, kMog2, kKnn };
-std::string_view BackgroundMethodName(
-    BackgroundMethod m);  // "collins" | "median" | "mog2" | "knn"
+std::string_view BackgroundMethodName(BackgroundMethod m);  // "collins" | "median" | "mog2" | "knn"
 // Parses one of the names above; an unknown name is an InvalidArgument naming
 // it.
 StatusOr<BackgroundMethod> ParseBackgroundMethod(std::string_view name);
@@ -72,8 +71,7 @@ struct BackgroundOptions {
 class BackgroundModel {
  public:
   virtual ~BackgroundModel() = default;
-  static StatusOr<std::unique_ptr<BackgroundModel>> Create(
-      const BackgroundOptions& options);
+  static StatusOr<std::unique_ptr<BackgroundModel>> Create(const BackgroundOptions& options);
   // Feeds a warm-up frame (before any Apply). All frames must have the same
   // size. At most `warmup_frames` are used by Collins/median; more are an
   // error.
@@ -82,8 +80,7 @@ class BackgroundModel {
   // the mask is |frame - background| > threshold (colour distance, 0..442);
   // MOG2/KNN use their own test and ignore `threshold`. Errors: no warm-up
   // frame learned, a frame of another size.
-  virtual StatusOr<ImageGray8> Apply(const ImageRgb8& frame,
-                                     double threshold) = 0;
+  virtual StatusOr<ImageGray8> Apply(const ImageRgb8& frame, double threshold) = 0;
   // The current background estimate (RGB); empty before the first Learn.
   virtual ImageRgb8 Background() const = 0;
 };
@@ -92,9 +89,7 @@ class BackgroundModel {
 // into `model->Learn`, then rewinds `source`, so that streaming memory stays
 // O(warm-up). Returns the number of frames learned; a source without frames is
 // an error.
-StatusOr<int> LearnBackground(FrameSource& source,
-                              int warmup_frames,
-                              BackgroundModel* model);
+StatusOr<int> LearnBackground(FrameSource& source, int warmup_frames, BackgroundModel* model);
 
 // As above with options.warmup_frames; with options.warmup_spread the frames
 // are instead taken evenly over the whole source (counted by reading it once

@@ -1,12 +1,12 @@
 #include "solver/background.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "solver/frame_source.h"
 #include "solver/segmentation_testing.h"
@@ -25,16 +25,13 @@ constexpr int kWidth = 160, kHeight = 120;
 
 // Mean absolute error per channel between two images, over pixels where `where`
 // is non-zero (or everywhere when `where` is empty).
-double MeanAbsError(const ImageRgb8& a,
-                    const ImageRgb8& b,
-                    const ImageGray8& where = {}) {
+double MeanAbsError(const ImageRgb8& a, const ImageRgb8& b, const ImageGray8& where = {}) {
   double sum = 0.0;
   long count = 0;
   for (int y = 0; y < a.height; ++y) {
     for (int x = 0; x < a.width; ++x) {
       if (!where.empty() && where.at(x, y) == 0) continue;
-      for (int c = 0; c < 3; ++c)
-        sum += std::abs(a.at(x, y)[c] - b.at(x, y)[c]);
+      for (int c = 0; c < 3; ++c) sum += std::abs(a.at(x, y)[c] - b.at(x, y)[c]);
       count += 3;
     }
   }
@@ -50,8 +47,7 @@ BoundingBox MovingBox(int t, int speed, int x0 = 10, int width = 20) {
 // An in-memory FrameSource over pre-made frames.
 class VectorSource final : public FrameSource {
  public:
-  explicit VectorSource(std::vector<ImageRgb8> frames)
-      : frames_(std::move(frames)) {}
+  explicit VectorSource(std::vector<ImageRgb8> frames) : frames_(std::move(frames)) {}
   StatusOr<bool> Next(ImageRgb8* frame) override {
     if (position_ >= static_cast<int>(frames_.size())) return false;
     *frame = frames_[position_++];
@@ -91,11 +87,9 @@ TEST_P(WarmupRecovery, RecoversStaticBackgroundBehindMovingRectangle) {
   ImageGray8 covered(kWidth, kHeight);
   for (int t = 0; t < options.warmup_frames; ++t) {
     const BoundingBox box = MovingBox(t, 4);
-    ASSERT_TRUE(
-        model->Learn(ComposeFrame(truth, box, RectanglePaint{}, 2, t)).ok());
+    ASSERT_TRUE(model->Learn(ComposeFrame(truth, box, RectanglePaint{}, 2, t)).ok());
     const ImageGray8 m = BoxMask(kWidth, kHeight, box);
-    for (size_t i = 0; i < m.pixels.size(); ++i)
-      covered.pixels[i] |= m.pixels[i];
+    for (size_t i = 0; i < m.pixels.size(); ++i) covered.pixels[i] |= m.pixels[i];
   }
   const ImageRgb8 estimate = model->Background();
   ASSERT_EQ(estimate.width, kWidth);
@@ -107,21 +101,17 @@ TEST_P(WarmupRecovery, RecoversStaticBackgroundBehindMovingRectangle) {
   // is not.
   for (int t = 0; t < 5; ++t) {
     const BoundingBox box = MovingBox(t, 5);
-    auto mask = model->Apply(
-        ComposeFrame(truth, box, RectanglePaint{}, 2, 100 + t), 30.0);
+    auto mask = model->Apply(ComposeFrame(truth, box, RectanglePaint{}, 2, 100 + t), 30.0);
     ASSERT_TRUE(mask.ok()) << mask.status().message();
-    EXPECT_GT(MaskIoU(*mask, BoxMask(kWidth, kHeight, box)), 0.95)
-        << "frame " << t;
+    EXPECT_GT(MaskIoU(*mask, BoxMask(kWidth, kHeight, box)), 0.95) << "frame " << t;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(CollinsAndMedian,
                          WarmupRecovery,
-                         ::testing::Values(BackgroundMethod::kCollins,
-                                           BackgroundMethod::kMedian),
+                         ::testing::Values(BackgroundMethod::kCollins, BackgroundMethod::kMedian),
                          [](const auto& param_info) {
-                           return std::string(
-                               BackgroundMethodName(param_info.param));
+                           return std::string(BackgroundMethodName(param_info.param));
                          });
 
 // A slow textured performer covers some pixels in 24 of 30 warm-up frames. The
@@ -132,28 +122,22 @@ TEST(CollinsBackground, RecoversPixelsCoveredInMostWarmupFrames) {
   RectanglePaint paint;
   paint.textured = true;
   ImageGray8 mostly_covered(kWidth, kHeight);
-  for (int x = 34; x < 40;
-       ++x) {  // covered for t in [x - 33, x - 10]: 24 frames
+  for (int x = 34; x < 40; ++x) {  // covered for t in [x - 33, x - 10]: 24 frames
     for (int y = 50; y < 90; ++y) mostly_covered.at(x, y) = 255;
   }
   double error[2];
   for (int m = 0; m < 2; ++m) {
     BackgroundOptions options;
-    options.method =
-        m == 0 ? BackgroundMethod::kCollins : BackgroundMethod::kMedian;
+    options.method = m == 0 ? BackgroundMethod::kCollins : BackgroundMethod::kMedian;
     auto model = MakeModel(options);
     ASSERT_NE(model, nullptr);
     for (int t = 0; t < options.warmup_frames; ++t) {
-      ASSERT_TRUE(
-          model
-              ->Learn(ComposeFrame(truth, MovingBox(t, 1, 10, 24), paint, 2, t))
-              .ok());
+      ASSERT_TRUE(model->Learn(ComposeFrame(truth, MovingBox(t, 1, 10, 24), paint, 2, t)).ok());
     }
     error[m] = MeanAbsError(model->Background(), truth, mostly_covered);
   }
   EXPECT_LT(error[0], 3.0) << "collins";
-  EXPECT_GT(error[1], 20.0)
-      << "median (expected to fail here; the test scene is too easy)";
+  EXPECT_GT(error[1], 20.0) << "median (expected to fail here; the test scene is too easy)";
 }
 
 // After the warm-up the background adapts where nothing moves (B <- (1 - alpha)
@@ -161,16 +145,12 @@ TEST(CollinsBackground, RecoversPixelsCoveredInMostWarmupFrames) {
 TEST(CollinsBackground, AdaptsToLightingButNotToStandingPerformer) {
   const ImageRgb8 truth = MakeTexturedBackground(kWidth, kHeight, 3);
   ImageRgb8 brighter = truth;
-  for (auto& p : brighter.pixels)
-    p = static_cast<uint8_t>(std::min(255, p + 10));
+  for (auto& p : brighter.pixels) p = static_cast<uint8_t>(std::min(255, p + 10));
   BackgroundOptions options;
   auto model = MakeModel(options);
   ASSERT_NE(model, nullptr);
   for (int t = 0; t < options.warmup_frames; ++t) {
-    ASSERT_TRUE(model
-                    ->Learn(ComposeFrame(
-                        truth, MovingBox(t, 4), RectanglePaint{}, 2, t))
-                    .ok());
+    ASSERT_TRUE(model->Learn(ComposeFrame(truth, MovingBox(t, 4), RectanglePaint{}, 2, t)).ok());
   }
   // The performer walks to x = 100 and stands there; the light gets brighter at
   // frame 5.
@@ -178,9 +158,7 @@ TEST(CollinsBackground, AdaptsToLightingButNotToStandingPerformer) {
   for (int t = 0; t < 150; ++t) {
     const BoundingBox box = t < 10 ? MovingBox(t, 9) : standing;
     auto mask = model->Apply(
-        ComposeFrame(
-            t < 5 ? truth : brighter, box, RectanglePaint{}, 2, 200 + t),
-        30.0);
+        ComposeFrame(t < 5 ? truth : brighter, box, RectanglePaint{}, 2, 200 + t), 30.0);
     ASSERT_TRUE(mask.ok()) << mask.status().message();
   }
   const ImageGray8 under_performer = BoxMask(kWidth, kHeight, standing);
@@ -209,17 +187,14 @@ TEST(CollinsBackground, StaleForegroundRateRemovesGhost) {
     auto model = MakeModel(options);
     ASSERT_NE(model, nullptr);
     for (int t = 0; t < options.warmup_frames; ++t) {
-      ASSERT_TRUE(
-          model->Learn(ComposeFrame(truth, initial, RectanglePaint{}, 2, t))
-              .ok());
+      ASSERT_TRUE(model->Learn(ComposeFrame(truth, initial, RectanglePaint{}, 2, t)).ok());
     }
     ImageGray8 mask;
     for (int t = 0; t < 300; ++t) {
       // Walks away to the right half and back and forth there.
       const int x = 80 + (t % 40 < 20 ? t % 20 : 20 - t % 20) * 2;
-      auto m = model->Apply(
-          ComposeFrame(truth, {x, 40, 20, 40}, RectanglePaint{}, 2, 50 + t),
-          30.0);
+      auto m =
+          model->Apply(ComposeFrame(truth, {x, 40, 20, 40}, RectanglePaint{}, 2, 50 + t), 30.0);
       ASSERT_TRUE(m.ok());
       mask = std::move(m).value();
     }
@@ -243,8 +218,7 @@ TEST(ShadowSuppression, DarkerSameChromaticityIsNotForeground) {
   ImageRgb8 frame = ComposeFrame(truth, box, RectanglePaint{}, 0, 0);
   for (int y = shadow_box.y; y < shadow_box.y + shadow_box.height; ++y) {
     for (int x = shadow_box.x; x < shadow_box.x + shadow_box.width; ++x) {
-      for (int c = 0; c < 3; ++c)
-        frame.at(x, y)[c] = static_cast<uint8_t>(truth.at(x, y)[c] * 0.6);
+      for (int c = 0; c < 3; ++c) frame.at(x, y)[c] = static_cast<uint8_t>(truth.at(x, y)[c] * 0.6);
     }
   }
   const ImageGray8 shadow = BoxMask(kWidth, kHeight, shadow_box);
@@ -274,35 +248,29 @@ TEST(ShadowSuppression, DarkerSameChromaticityIsNotForeground) {
 
 TEST(OpenCvBackground, Mog2AndKnnFindTheMovingRectangle) {
   const ImageRgb8 truth = MakeTexturedBackground(kWidth, kHeight, 5);
-  for (BackgroundMethod method :
-       {BackgroundMethod::kMog2, BackgroundMethod::kKnn}) {
+  for (BackgroundMethod method : {BackgroundMethod::kMog2, BackgroundMethod::kKnn}) {
     BackgroundOptions options;
     options.method = method;
     auto model = MakeModel(options);
     ASSERT_NE(model, nullptr);
     for (int t = 0; t < options.warmup_frames; ++t) {
-      ASSERT_TRUE(model
-                      ->Learn(ComposeFrame(
-                          truth, MovingBox(t, 4), RectanglePaint{}, 2, t))
-                      .ok());
+      ASSERT_TRUE(model->Learn(ComposeFrame(truth, MovingBox(t, 4), RectanglePaint{}, 2, t)).ok());
     }
     // Away from the warm-up path: MOG2 keeps as background any colour seen in
     // more than 1 - backgroundRatio = 10% of the frames, and the warm-up
     // performer covered its path in 17% of them (a known weakness of mixture
     // models against a slow performer, not tested here).
     const BoundingBox box{60, 5, 20, 40};
-    auto mask =
-        model->Apply(ComposeFrame(truth, box, RectanglePaint{}, 2, 99), 30.0);
+    auto mask = model->Apply(ComposeFrame(truth, box, RectanglePaint{}, 2, 99), 30.0);
     ASSERT_TRUE(mask.ok()) << mask.status().message();
-    EXPECT_GT(MaskIoU(*mask, BoxMask(kWidth, kHeight, box)), 0.8)
-        << BackgroundMethodName(method);
+    EXPECT_GT(MaskIoU(*mask, BoxMask(kWidth, kHeight, box)), 0.8) << BackgroundMethodName(method);
     EXPECT_EQ(model->Background().width, kWidth);
   }
 }
 
 TEST(BackgroundModel, RealClipFindsMovingPeople) {
-  auto source = FrameSource::Open(std::string(SILMOCAP_SOURCE_DIR) +
-                                  "/data/video/vtest_100_half.avi");
+  auto source =
+      FrameSource::Open(std::string(SILMOCAP_SOURCE_DIR) + "/data/video/vtest_100_half.avi");
   ASSERT_TRUE(source.ok()) << source.status().message();
   BackgroundOptions options;
   auto model = MakeModel(options);
@@ -323,8 +291,7 @@ TEST(BackgroundModel, RealClipFindsMovingPeople) {
     // it).
     long foreground = 0;
     for (uint8_t p : mask->pixels) foreground += p != 0;
-    EXPECT_LT(foreground, static_cast<long>(mask->pixels.size()) / 20)
-        << "frame " << frames;
+    EXPECT_LT(foreground, static_cast<long>(mask->pixels.size()) / 20) << "frame " << frames;
     auto silhouette = extractor.Extract(*mask);
     ASSERT_TRUE(silhouette.ok());
     ++frames;
@@ -334,8 +301,7 @@ TEST(BackgroundModel, RealClipFindsMovingPeople) {
     // than the frame (people are ~30-50 px tall at this scale).
     EXPECT_GE(silhouette->box.height, 15) << "frame " << frames;
     EXPECT_LT(silhouette->box.height, frame.height / 2) << "frame " << frames;
-    EXPECT_LT(silhouette->area_px, frame.width * frame.height / 20)
-        << "frame " << frames;
+    EXPECT_LT(silhouette->area_px, frame.width * frame.height / 20) << "frame " << frames;
   }
   EXPECT_EQ(frames, 100);
   EXPECT_GE(found, 90);
@@ -395,13 +361,11 @@ TEST(BackgroundModel, RejectsMisuseAndMismatchedFrames) {
   ASSERT_TRUE(model->Learn(ImageRgb8(8, 8)).ok());
   const Status mismatch = model->Learn(ImageRgb8(9, 8));
   ASSERT_FALSE(mismatch.ok());
-  EXPECT_NE(mismatch.message().find("9x8"), std::string::npos)
-      << mismatch.message();
+  EXPECT_NE(mismatch.message().find("9x8"), std::string::npos) << mismatch.message();
   EXPECT_FALSE(model->Apply(ImageRgb8(8, 9), 30.0).ok());
   auto bad_threshold = model->Apply(ImageRgb8(8, 8), -1.0);
   ASSERT_FALSE(bad_threshold.ok());
-  EXPECT_NE(bad_threshold.status().message().find("silhouette.threshold = -1"),
-            std::string::npos);
+  EXPECT_NE(bad_threshold.status().message().find("silhouette.threshold = -1"), std::string::npos);
   EXPECT_TRUE(model->Apply(ImageRgb8(8, 8), 30.0).ok());
 }
 
@@ -409,38 +373,31 @@ TEST(BackgroundOptions, ValidateNamesFieldValueAndConstraint) {
   EXPECT_TRUE(BackgroundOptions{}.Validate().ok());
   BackgroundOptions o;
   o.warmup_frames = 2;
-  EXPECT_EQ(o.Validate().message(),
-            "background.warmup_frames = 2: must be in [3, 1000]");
+  EXPECT_EQ(o.Validate().message(), "background.warmup_frames = 2: must be in [3, 1000]");
   o = {};
   o.adaptation_rate = 0.0;
-  EXPECT_EQ(o.Validate().message(),
-            "background.adaptation_rate = 0: must be in (0, 1]");
+  EXPECT_EQ(o.Validate().message(), "background.adaptation_rate = 0: must be in (0, 1]");
   o = {};
   o.motion_threshold = 500;
-  EXPECT_EQ(o.Validate().message(),
-            "background.motion_threshold = 500: must be in [0, 442]");
+  EXPECT_EQ(o.Validate().message(), "background.motion_threshold = 500: must be in [0, 442]");
   o = {};
   o.adaptation_rate = std::nan("");
   EXPECT_FALSE(o.Validate().ok());
   o = {};
   o.shadow_max_brightness = 0.2;
-  EXPECT_NE(
-      o.Validate().message().find("background.shadow_max_brightness = 0.2"),
-      std::string::npos);
+  EXPECT_NE(o.Validate().message().find("background.shadow_max_brightness = 0.2"),
+            std::string::npos);
   o = {};
   o.stale_foreground_rate = 1.0;
-  EXPECT_EQ(o.Validate().message(),
-            "background.stale_foreground_rate = 1: must be in [0, 1)");
+  EXPECT_EQ(o.Validate().message(), "background.stale_foreground_rate = 1: must be in [0, 1)");
   o = {};
   o.mog2_var_threshold = 0;
-  EXPECT_NE(o.Validate().message().find("background.mog2_var_threshold = 0"),
-            std::string::npos);
+  EXPECT_NE(o.Validate().message().find("background.mog2_var_threshold = 0"), std::string::npos);
   o = {};
   o.warmup_frames = 0;
   auto model = BackgroundModel::Create(o);
   ASSERT_FALSE(model.ok());
-  EXPECT_NE(model.status().message().find("background.warmup_frames = 0"),
-            std::string::npos);
+  EXPECT_NE(model.status().message().find("background.warmup_frames = 0"), std::string::npos);
 }
 
 TEST(BackgroundOptions, MethodNamesRoundTrip) {

@@ -70,7 +70,10 @@ glm::dvec2 Centroid(const std::vector<glm::dvec2>& pts) {
 // in the limb's width, which wins over its length for a short piece (a 38-line piece of a
 // 23-pixel-wide leg).
 glm::dvec2 ParallelSidesDirection(const Sides& sides) {
-  auto scatter = [](const std::vector<glm::dvec2>& pts, glm::dvec2 centre, double* xx, double* xy,
+  auto scatter = [](const std::vector<glm::dvec2>& pts,
+                    glm::dvec2 centre,
+                    double* xx,
+                    double* xy,
                     double* yy) {
     for (const glm::dvec2& q : pts) {
       const double dx = q.x - centre.x, dy = q.y - centre.y;
@@ -143,7 +146,9 @@ double AngleDifferenceDeg(double a_deg, double b_deg) {
   return d > 180.0 ? 360.0 - d : d;
 }
 
-int FindElbowCorner(const ContourCurve& curve, glm::dvec2 from, int min_corner_distance,
+int FindElbowCorner(const ContourCurve& curve,
+                    glm::dvec2 from,
+                    int min_corner_distance,
                     double min_corner_angle_diff_deg) {
   const int n = static_cast<int>(curve.size());
   int best = -1;
@@ -162,7 +167,9 @@ int FindElbowCorner(const ContourCurve& curve, glm::dvec2 from, int min_corner_d
   return best;
 }
 
-ArmAngles FindArmAngles(const ContourCurve& curve, glm::dvec2 shoulder, int min_corner_distance,
+ArmAngles FindArmAngles(const ContourCurve& curve,
+                        glm::dvec2 shoulder,
+                        int min_corner_distance,
                         double min_corner_angle_diff_deg) {
   ArmAngles out;
   out.corner_index =
@@ -218,8 +225,11 @@ bool LowerLegsCross(const std::vector<ScanRun>& left_lines,
   return crossed;
 }
 
-ContourCurve ExtractArmCurve(const BitMask& silhouette, int y0, int y1,
-                             const std::vector<double>& torso_edge_x, bool image_left) {
+ContourCurve ExtractArmCurve(const BitMask& silhouette,
+                             int y0,
+                             int y1,
+                             const std::vector<double>& torso_edge_x,
+                             bool image_left) {
   ContourCurve curve;
   y0 = std::max(y0, 0);
   y1 = std::min(y1, silhouette.height);

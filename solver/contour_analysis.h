@@ -33,12 +33,12 @@ std::vector<ScanRun> RowRuns(const BitMask& mask, int y);
 // the fit follows the axis at any inclination; a fit of x on y breaks down for limbs near
 // horizontal, and a chord from the first to the last point uses two points only. Limitation: an
 // arm held horizontally and touching the torso leaves only its hand end on the scan lines (the
-// other end is cut), whose line is vertical: scan lines cannot see such an arm. The line is undirected; it is oriented
-// to point away from `from` (the limb's proximal joint): the returned image-plane angle (degrees,
-// [0, 360), 0 = image right, 90 = up) is that of the direction d with d . (centroid - from) >= 0.
-// An empty curve returns 270 (straight down). With `trim_outliers`, points more than 1.5 px off
-// their side's line (scan lines crossing the limb's end caps or a neighbouring segment) are
-// dropped and the line refitted once.
+// other end is cut), whose line is vertical: scan lines cannot see such an arm. The line is
+// undirected; it is oriented to point away from `from` (the limb's proximal joint): the returned
+// image-plane angle (degrees, [0, 360), 0 = image right, 90 = up) is that of the direction d with d
+// . (centroid - from) >= 0. An empty curve returns 270 (straight down). With `trim_outliers`,
+// points more than 1.5 px off their side's line (scan lines crossing the limb's end caps or a
+// neighbouring segment) are dropped and the line refitted once.
 double FindAngle(const ContourCurve& curve, glm::dvec2 from, bool trim_outliers = true);
 // Entries [first, last] (inclusive, clipped) of a curve: the pseudocode's GetPoints.
 ContourCurve GetPoints(const ContourCurve& curve, int first, int last);
@@ -56,7 +56,9 @@ double AngleDifferenceDeg(double a_deg, double b_deg);
 // [min_corner_distance, n - 1 - min_corner_distance]. Returns -1 when no corner qualifies.
 // The scan lines across the limb's end caps must be removed by the caller (see TrimCurveEnds):
 // a short first piece made mostly of an end cap fits a line across the limb and would win.
-int FindElbowCorner(const ContourCurve& curve, glm::dvec2 from, int min_corner_distance,
+int FindElbowCorner(const ContourCurve& curve,
+                    glm::dvec2 from,
+                    int min_corner_distance,
                     double min_corner_angle_diff_deg);
 
 // Drops `lines` entries at each end of a curve (kept whole when it is too short for that).
@@ -76,7 +78,9 @@ struct ArmAngles {
 // upper arm, which holds for an arm hanging below the shoulder (scan lines run top to bottom);
 // for a raised arm the hand comes first, so we take as the upper arm the piece whose centroid is
 // nearer the shoulder.
-ArmAngles FindArmAngles(const ContourCurve& curve, glm::dvec2 shoulder, int min_corner_distance,
+ArmAngles FindArmAngles(const ContourCurve& curve,
+                        glm::dvec2 shoulder,
+                        int min_corner_distance,
                         double min_corner_angle_diff_deg);
 
 // Algorithm 5 (KneeCrossed), exactly as the pseudocode: `left_lines[i]` and `right_lines[i]` are
@@ -84,15 +88,19 @@ ArmAngles FindArmAngles(const ContourCurve& curve, glm::dvec2 shoulder, int min_
 // bottom); two runs "intersect" when their x ranges overlap (then they are the same run). The
 // legs cross when the region starts with one merged run and then splits into two for all the
 // remaining lines. Lists must have equal length.
-bool LowerLegsCross(const std::vector<ScanRun>& left_lines, const std::vector<ScanRun>& right_lines);
+bool LowerLegsCross(const std::vector<ScanRun>& left_lines,
+                    const std::vector<ScanRun>& right_lines);
 
 // Arm curve (GetLeftArmCurve / GetRightArmCurve). For each row y in [y0, y1), `torso_edge_x[y -
 // y0]` is the x of the model torso's outer edge on that side; the arm is the outermost run that
 // starts at least one pixel outside that edge, clipped at the edge (an arm touching the torso
 // merges with it on the scan line; the clipped end is marked cut). Rows without such a run are
 // skipped.
-ContourCurve ExtractArmCurve(const BitMask& silhouette, int y0, int y1,
-                             const std::vector<double>& torso_edge_x, bool image_left);
+ContourCurve ExtractArmCurve(const BitMask& silhouette,
+                             int y0,
+                             int y1,
+                             const std::vector<double>& torso_edge_x,
+                             bool image_left);
 
 // Lower-leg curves (GetLeft/RightLowerKneeCurve) and line lists (KneeScanLinesLeft/Right) over
 // rows [y0, y1): the left-most and right-most run of each row. In a row where the two are the

@@ -88,8 +88,10 @@ TEST(FindElbowCorner, CornerAtTheElbowLine) {
   const glm::dvec2 shoulder(100.0, 10.0);
   // A lower arm near horizontal spans few scan lines (20 deg below horizontal over 30 px: ~10
   // lines before trimming), too few for a 2-degree fit: that case only at 50 px.
-  for (const auto& [length, lower] : {std::pair{30.0, 215.0}, std::pair{30.0, 300.0},
-                                      std::pair{50.0, 200.0}, std::pair{50.0, 215.0},
+  for (const auto& [length, lower] : {std::pair{30.0, 215.0},
+                                      std::pair{30.0, 300.0},
+                                      std::pair{50.0, 200.0},
+                                      std::pair{50.0, 215.0},
                                       std::pair{50.0, 300.0}}) {
     {
       const BentArm arm = DrawBentArm(length, lower);
@@ -178,7 +180,7 @@ TEST(ScanLowerLegs, DrawnCrossedAndUncrossedLegs) {
 
 TEST(ExtractArmCurve, ClipsAtTheTorsoEdgeAndMarksTheCut) {
   BitMask m(100, 40);
-  for (int y = 0; y < 40; ++y) m.SetSpan(y, 40, 60);  // torso
+  for (int y = 0; y < 40; ++y) m.SetSpan(y, 40, 60);          // torso
   for (int y = 5; y < 30; ++y) m.SetSpan(y, 30 - y / 2, 45);  // arm merged with the torso
   const std::vector<double> left_edge(40, 40.0);
   const ContourCurve c = ExtractArmCurve(m, 0, 40, left_edge, /*image_left=*/true);

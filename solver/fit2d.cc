@@ -26,9 +26,7 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kModelHeightM = 1.75;
 
 // Image-plane direction of angle a (0 = right, 90 = up, CCW) in pixel coordinates (y down).
-glm::dvec2 Dir(double a_deg) {
-  return {std::cos(a_deg * kDegToRad), -std::sin(a_deg * kDegToRad)};
-}
+glm::dvec2 Dir(double a_deg) { return {std::cos(a_deg * kDegToRad), -std::sin(a_deg * kDegToRad)}; }
 
 // |cos yaw| of the torso from its horizontal foreshortening: an elliptic cross-section with
 // width w and depth d*w projects to width w * sqrt(cos^2 + d^2 sin^2) (Sec. 3.4), so
@@ -57,8 +55,11 @@ ModelRect SegmentRect(const Pose2d& pose, const BodyDimensions& body, double s, 
 class Scorer {
  public:
   Scorer(const BitMask& silhouette, bool bitpacked)
-      : sil_(silhouette), bitpacked_(bitpacked), static_model_(silhouette.width, silhouette.height),
-        row_counts_(silhouette.height), row_buf_(silhouette.words_per_row) {
+      : sil_(silhouette),
+        bitpacked_(bitpacked),
+        static_model_(silhouette.width, silhouette.height),
+        row_counts_(silhouette.height),
+        row_buf_(silhouette.words_per_row) {
     if (!bitpacked_) {
       sil8_ = UnpackMask(silhouette);
       canvas8_ = ImageGray8(silhouette.width, silhouette.height);
@@ -168,8 +169,13 @@ Bbox MaskBbox(const ImageGray8& mask) {
 class Fitter {
  public:
   Fitter(const BitMask& sil, const Fit2dOptions& o, double top_y, double height_px)
-      : sil_(sil), o_(o), scorer_(sil, o.use_bitpacked), top_y_(top_y), h_(height_px),
-        body_(Table1Body(kModelHeightM, o.torso_depth_ratio)), s_(height_px / kModelHeightM) {
+      : sil_(sil),
+        o_(o),
+        scorer_(sil, o.use_bitpacked),
+        top_y_(top_y),
+        h_(height_px),
+        body_(Table1Body(kModelHeightM, o.torso_depth_ratio)),
+        s_(height_px / kModelHeightM) {
     for (auto& e : seg_) e = SegmentEstimate{};
     seg_[Index(Segment::kTorso)].angle_deg = 90.0;
     seg_[Index(Segment::kHead)].angle_deg = 90.0;
@@ -203,18 +209,21 @@ class Fitter {
     }
     scorer_.SetStatic(rects);
   }
-  IntervalSearchOptions AngleOpts() const {
-    return {o_.angle_divisions, o_.min_step_angle_deg};
-  }
+  IntervalSearchOptions AngleOpts() const { return {o_.angle_divisions, o_.min_step_angle_deg}; }
   IntervalSearchOptions RatioOpts(double length_px) const {
     // Algorithm 6: minimumStepRatio = 1 / length (the segment's length in pixels), unless set.
-    const double step = o_.min_step_ratio > 0.0 ? o_.min_step_ratio : 1.0 / std::max(length_px, 1.0);
+    const double step =
+        o_.min_step_ratio > 0.0 ? o_.min_step_ratio : 1.0 / std::max(length_px, 1.0);
     return {o_.foreshortening_divisions, step};
   }
   // Algorithm 1 on the angle of `seg` (moving together with `carried`, whose angles are kept
   // relative to the image, e.g. the lower leg found by contour analysis).
-  void SearchSegmentAngle(Segment seg, std::initializer_list<Segment> moving, double lo, double hi,
-                          bool carry_angle = false, Segment carried = Segment::kHead) {
+  void SearchSegmentAngle(Segment seg,
+                          std::initializer_list<Segment> moving,
+                          double lo,
+                          double hi,
+                          bool carry_angle = false,
+                          Segment carried = Segment::kHead) {
     auto score = [&](double a) {
       seg_[Index(seg)].angle_deg = a;
       if (carry_angle) seg_[Index(carried)].angle_deg = a;
@@ -292,7 +301,8 @@ double Fitter::TorsoRowsWidthRatio(double model_width_px) const {
   const double across = std::abs(axis.y);
   std::vector<double> widths;
   for (int y = static_cast<int>(std::ceil(neck.y + 0.20 * dy));
-       y <= static_cast<int>(std::floor(neck.y + 0.85 * dy)); ++y) {
+       y <= static_cast<int>(std::floor(neck.y + 0.85 * dy));
+       ++y) {
     if (y < 0 || y >= sil_.height) continue;
     const double x_axis = neck.x + (y - neck.y) / axis.y * axis.x;
     for (const ScanRun& r : RowRuns(sil_, y)) {
@@ -333,10 +343,9 @@ void Fitter::FitArms() {
     Segment upper, lower;
     Joint shoulder;
   };
-  for (const Side side : {Side{true, Segment::kLeftUpperArm, Segment::kLeftLowerArm,
-                               Joint::kLeftShoulder},
-                          Side{false, Segment::kRightUpperArm, Segment::kRightLowerArm,
-                               Joint::kRightShoulder}}) {
+  for (const Side side :
+       {Side{true, Segment::kLeftUpperArm, Segment::kLeftLowerArm, Joint::kLeftShoulder},
+        Side{false, Segment::kRightUpperArm, Segment::kRightLowerArm, Joint::kRightShoulder}}) {
     const ContourCurve curve =
         ExtractArmCurve(sil_, y0, y1, side.left ? left_edge : right_edge, side.left);
     SegmentEstimate& up = seg_[Index(side.upper)];
@@ -344,14 +353,17 @@ void Fitter::FitArms() {
     if (static_cast<int>(curve.size()) < o_.min_arm_curve_rows) {
       // Occlusion rule: no arm outside the torso -> it lies over (or behind) the torso; lay it
       // along the torso, pointing down, at full length.
-      up.angle_deg = lo.angle_deg = std::fmod(seg_[Index(Segment::kTorso)].angle_deg + 180.0, 360.0);
+      up.angle_deg = lo.angle_deg =
+          std::fmod(seg_[Index(Segment::kTorso)].angle_deg + 180.0, 360.0);
       up.occluded = lo.occluded = true;
       continue;
     }
     // The hand's end cap (and the shoulder's, for an arm clear of the torso) is not arm contour.
     const int trim = static_cast<int>(0.5 * body_.diameter(side.upper) * s_);
-    const ArmAngles a = FindArmAngles(TrimCurveEnds(curve, trim), p.joints_px[Index(side.shoulder)],
-                                      o_.min_corner_distance, o_.min_corner_angle_diff_deg);
+    const ArmAngles a = FindArmAngles(TrimCurveEnds(curve, trim),
+                                      p.joints_px[Index(side.shoulder)],
+                                      o_.min_corner_distance,
+                                      o_.min_corner_angle_diff_deg);
     up.angle_deg = a.upper_deg;
     lo.angle_deg = a.lower_deg;
   }
@@ -363,7 +375,9 @@ void Fitter::FitArms() {
     SearchSegmentRatio(upper, {upper, lower});
     SearchSegmentRatio(lower, {upper, lower});
   }
-  Freeze({Segment::kLeftUpperArm, Segment::kLeftLowerArm, Segment::kRightUpperArm,
+  Freeze({Segment::kLeftUpperArm,
+          Segment::kLeftLowerArm,
+          Segment::kRightUpperArm,
           Segment::kRightLowerArm});
 }
 
@@ -425,18 +439,25 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
   }
   Freeze({Segment::kRightUpperLeg, Segment::kRightLowerLeg});
   frozen_[Index(Segment::kRightUpperLeg)] = frozen_[Index(Segment::kRightLowerLeg)] = false;
-  SearchSegmentAngle(Segment::kLeftUpperLeg, {Segment::kLeftUpperLeg, Segment::kLeftLowerLeg},
-                     o_.limits.hip_min_deg, o_.limits.hip_max_deg);
+  SearchSegmentAngle(Segment::kLeftUpperLeg,
+                     {Segment::kLeftUpperLeg, Segment::kLeftLowerLeg},
+                     o_.limits.hip_min_deg,
+                     o_.limits.hip_max_deg);
   Freeze({Segment::kLeftUpperLeg, Segment::kLeftLowerLeg});
   frozen_[Index(Segment::kLeftUpperLeg)] = frozen_[Index(Segment::kLeftLowerLeg)] = false;
-  SearchSegmentAngle(Segment::kRightUpperLeg, {Segment::kRightUpperLeg, Segment::kRightLowerLeg},
-                     o_.limits.hip_min_deg, o_.limits.hip_max_deg);
+  SearchSegmentAngle(Segment::kRightUpperLeg,
+                     {Segment::kRightUpperLeg, Segment::kRightLowerLeg},
+                     o_.limits.hip_min_deg,
+                     o_.limits.hip_max_deg);
   // Foreshortening of each leg segment, the other leg static.
-  for (const auto& [upper, lower, other_u, other_l] :
-       {std::tuple{Segment::kLeftUpperLeg, Segment::kLeftLowerLeg, Segment::kRightUpperLeg,
-                   Segment::kRightLowerLeg},
-        std::tuple{Segment::kRightUpperLeg, Segment::kRightLowerLeg, Segment::kLeftUpperLeg,
-                   Segment::kLeftLowerLeg}}) {
+  for (const auto& [upper, lower, other_u, other_l] : {std::tuple{Segment::kLeftUpperLeg,
+                                                                  Segment::kLeftLowerLeg,
+                                                                  Segment::kRightUpperLeg,
+                                                                  Segment::kRightLowerLeg},
+                                                       std::tuple{Segment::kRightUpperLeg,
+                                                                  Segment::kRightLowerLeg,
+                                                                  Segment::kLeftUpperLeg,
+                                                                  Segment::kLeftLowerLeg}}) {
     Freeze({other_u, other_l});
     frozen_[Index(other_u)] = frozen_[Index(other_l)] = false;
     SearchSegmentRatio(upper, {upper, lower});
@@ -454,7 +475,9 @@ void Fitter::RefineTranslation(double step) {
   const glm::dvec2 start = pelvis_;
   double best = scorer_.Score(AllRects(Compose()));
   glm::dvec2 best_pelvis = start;
-  for (const glm::dvec2 d : {glm::dvec2(-step, 0.0), glm::dvec2(step, 0.0), glm::dvec2(0.0, -step),
+  for (const glm::dvec2 d : {glm::dvec2(-step, 0.0),
+                             glm::dvec2(step, 0.0),
+                             glm::dvec2(0.0, -step),
                              glm::dvec2(0.0, step)}) {
     pelvis_ = start + d;
     const double sc = scorer_.Score(AllRects(Compose()));
@@ -491,7 +514,8 @@ void Fitter::Refine() {
     int level = 0;
     for (double step = o_.refine_step_deg; step >= o_.refine_step_deg / 8.0 - 1e-12;
          step *= 0.5, ++level) {
-      if (o_.refine_translation_px > 0.0) RefineTranslation(o_.refine_translation_px / (1 << level));
+      if (o_.refine_translation_px > 0.0)
+        RefineTranslation(o_.refine_translation_px / (1 << level));
       for (const Chain& chain : chains) {
         SegmentEstimate& e = seg_[Index(chain.seg)];
         if (e.occluded) continue;
@@ -538,8 +562,12 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
 
   // Torso angle (Algorithm 1, Fig. 3(a)): torso and head drawn together, the head along the
   // torso, pivoting at the pelvis, within the waist limits.
-  SearchSegmentAngle(Segment::kTorso, {Segment::kTorso, Segment::kHead}, o_.limits.waist_min_deg,
-                     o_.limits.waist_max_deg, /*carry_angle=*/true, Segment::kHead);
+  SearchSegmentAngle(Segment::kTorso,
+                     {Segment::kTorso, Segment::kHead},
+                     o_.limits.waist_min_deg,
+                     o_.limits.waist_max_deg,
+                     /*carry_angle=*/true,
+                     Segment::kHead);
   // Torso foreshortening (Fig. 3(d)): the torso length ratio, the head riding on the neck.
   SearchSegmentRatio(Segment::kTorso, {Segment::kTorso, Segment::kHead});
   // Horizontal foreshortening (Sec. 3.4): Algorithm 6 on the torso width. Interpretation: the
@@ -565,8 +593,8 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
   }
   // Head angle (Algorithm 1, neck limits) and foreshortening, the torso static.
   Freeze({Segment::kTorso});
-  SearchSegmentAngle(Segment::kHead, {Segment::kHead}, o_.limits.neck_min_deg,
-                     o_.limits.neck_max_deg);
+  SearchSegmentAngle(
+      Segment::kHead, {Segment::kHead}, o_.limits.neck_min_deg, o_.limits.neck_max_deg);
   SearchSegmentRatio(Segment::kHead, {Segment::kHead});
   Freeze({Segment::kHead});
 
@@ -641,9 +669,11 @@ Status Fit2dOptions::Validate() const {
   return Status::Ok();
 }
 
-Pose2d ComposePose2d(glm::dvec2 pelvis_px, double height_px,
+Pose2d ComposePose2d(glm::dvec2 pelvis_px,
+                     double height_px,
                      const std::array<SegmentEstimate, kNumSegments>& segments,
-                     double torso_width_ratio, double torso_depth_ratio) {
+                     double torso_width_ratio,
+                     double torso_depth_ratio) {
   const BodyDimensions body = Table1Body(kModelHeightM, torso_depth_ratio);
   const double s = height_px / kModelHeightM;
   Pose2d p;
@@ -663,8 +693,10 @@ Pose2d ComposePose2d(glm::dvec2 pelvis_px, double height_px,
   j[Index(Joint::kPelvis)] = pelvis_px;
   j[Index(Joint::kNeck)] = pelvis_px + seg_vec(Segment::kTorso);
   j[Index(Joint::kHeadTop)] = j[Index(Joint::kNeck)] + seg_vec(Segment::kHead);
-  j[Index(Joint::kLeftShoulder)] = j[Index(Joint::kNeck)] + left * (body.shoulder_offset_m * s * lateral);
-  j[Index(Joint::kRightShoulder)] = j[Index(Joint::kNeck)] - left * (body.shoulder_offset_m * s * lateral);
+  j[Index(Joint::kLeftShoulder)] =
+      j[Index(Joint::kNeck)] + left * (body.shoulder_offset_m * s * lateral);
+  j[Index(Joint::kRightShoulder)] =
+      j[Index(Joint::kNeck)] - left * (body.shoulder_offset_m * s * lateral);
   j[Index(Joint::kLeftHip)] = pelvis_px + left * (body.hip_offset_m * s * lateral);
   j[Index(Joint::kRightHip)] = pelvis_px - left * (body.hip_offset_m * s * lateral);
   j[Index(Joint::kLeftElbow)] = j[Index(Joint::kLeftShoulder)] + seg_vec(Segment::kLeftUpperArm);
@@ -688,7 +720,8 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options) 
   return FitPose2d(mask, options, nullptr);
 }
 
-void ApplyOrientationPrior(std::optional<BodyOrientation> orientation, const Fit2dOptions& options,
+void ApplyOrientationPrior(std::optional<BodyOrientation> orientation,
+                           const Fit2dOptions& options,
                            Pose2d* pose) {
   if (!options.orientation_prior || !orientation ||
       (*orientation != BodyOrientation::kLeft && *orientation != BodyOrientation::kRight)) {
@@ -702,7 +735,9 @@ void ApplyOrientationPrior(std::optional<BodyOrientation> orientation, const Fit
   auto& j = pose->joints_px;
   j[Index(Joint::kLeftShoulder)] = j[Index(Joint::kRightShoulder)] = j[Index(Joint::kNeck)];
   j[Index(Joint::kLeftHip)] = j[Index(Joint::kRightHip)] = j[Index(Joint::kPelvis)];
-  for (Segment seg : {Segment::kLeftUpperArm, Segment::kRightUpperArm, Segment::kLeftUpperLeg,
+  for (Segment seg : {Segment::kLeftUpperArm,
+                      Segment::kRightUpperArm,
+                      Segment::kLeftUpperLeg,
                       Segment::kRightUpperLeg}) {
     const glm::dvec2 v = j[Index(DistalJoint(seg))] - j[Index(ProximalJoint(seg))];
     SegmentEstimate& e = pose->segments[Index(seg)];
@@ -713,13 +748,16 @@ void ApplyOrientationPrior(std::optional<BodyOrientation> orientation, const Fit
   }
 }
 
-StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
+StatusOr<Pose2d> FitPose2d(const ImageGray8& mask,
+                           const Fit2dOptions& options,
                            Fit2dSummary* summary) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   if (mask.width <= 0 || mask.height <= 0 ||
       mask.pixels.size() != static_cast<size_t>(mask.width) * mask.height) {
-    return InvalidArgument("fit2d: mask of {}x{} with {} bytes: not a valid image", mask.width,
-                           mask.height, mask.pixels.size());
+    return InvalidArgument("fit2d: mask of {}x{} with {} bytes: not a valid image",
+                           mask.width,
+                           mask.height,
+                           mask.pixels.size());
   }
   const Bbox box = MaskBbox(mask);
   if (box.empty()) return FailedPrecondition("fit2d: no performer (empty silhouette mask)");
@@ -738,7 +776,8 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
     return FailedPrecondition(
         "fit2d: silhouette bounding box {}x{} px is more than 8 times wider than tall: not an "
         "upright performer",
-        box.x1 - box.x0 + 1, box.y1 - box.y0 + 1);
+        box.x1 - box.x0 + 1,
+        box.y1 - box.y0 + 1);
   }
   const int pad = static_cast<int>(std::ceil(0.25 * h_n));
   const int w_n = static_cast<int>(std::ceil(box_w * k)) + 2 * pad;

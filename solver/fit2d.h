@@ -65,24 +65,25 @@ struct Fit2dOptions {
   bool torso_width_from_rows = false;
   // Beyond the paper: when the user's body orientation for the frame is one of the
   // two profile classes, the shoulders are put on the neck and the hips on the pelvis, where a
-  // side view projects them, after the fit (ApplyOrientationPrior); the fitted elbows and knees stay and the upper arms
-  // and legs are measured again from there. Why: in profile an arm swinging in front of or
-  // behind the torso makes Algorithm 6 read the torso as nearly frontal (0.92 where the truth is
-  // 0.5), which spreads the shoulders and hips by ~15 px on a 320 px performer, more than the
-  // 10% tolerance of the user's corrections. The reported torso_width_ratio stays Algorithm 6's
-  // measurement: the lift reads the yaw from it, and in profile the width cannot tell 90 - a from
-  // 90 + a anyway. Measured (inputs / ours MPJAE / ours_auto MPJAE, off -> on): paper_walk
-  // 190 / 9.24 / 35.5 -> 173 / 9.40 / 35.8; paper_dance 348 / 14.70 / 45.2 -> 344 / 14.70 / 45.2;
-  // gate walks 80 -> 70 and 80 -> 71 inputs. Alternatives measured and dropped: fitting with the
-  // side-view torso width throughout (the arms, pivoting on the axis, sometimes reversed: gate
-  // noisy walk ours_auto 31.8 -> 41.3 deg) and restricting Algorithm 6 to the class's widths.
+  // side view projects them, after the fit (ApplyOrientationPrior); the fitted elbows and knees
+  // stay and the upper arms and legs are measured again from there. Why: in profile an arm swinging
+  // in front of or behind the torso makes Algorithm 6 read the torso as nearly frontal (0.92 where
+  // the truth is 0.5), which spreads the shoulders and hips by ~15 px on a 320 px performer, more
+  // than the 10% tolerance of the user's corrections. The reported torso_width_ratio stays
+  // Algorithm 6's measurement: the lift reads the yaw from it, and in profile the width cannot tell
+  // 90 - a from 90 + a anyway. Measured (inputs / ours MPJAE / ours_auto MPJAE, off -> on):
+  // paper_walk 190 / 9.24 / 35.5 -> 173 / 9.40 / 35.8; paper_dance 348 / 14.70 / 45.2 -> 344
+  // / 14.70 / 45.2; gate walks 80 -> 70 and 80 -> 71 inputs. Alternatives measured and dropped:
+  // fitting with the side-view torso width throughout (the arms, pivoting on the axis, sometimes
+  // reversed: gate noisy walk ours_auto 31.8 -> 41.3 deg) and restricting Algorithm 6 to the
+  // class's widths.
   bool orientation_prior = true;
   Status Validate() const;
 };
 
 // A summary of one fit (for benchmarks, tests and diagnostics).
 struct Fit2dSummary {
-  int evaluations = 0;     // hypotheses scored
+  int evaluations = 0;        // hypotheses scored
   bool legs_crossed = false;  // Algorithm 5's verdict (lower-leg angles swapped)
   double score_before_refine = 0.0;
 };
@@ -92,7 +93,8 @@ struct Fit2dSummary {
 // "no performer"), invalid options.
 StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options);
 // As above, also filling `summary` (may be null).
-StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
+StatusOr<Pose2d> FitPose2d(const ImageGray8& mask,
+                           const Fit2dOptions& options,
                            Fit2dSummary* summary);
 
 // Fit2dOptions::orientation_prior on a fitted pose: with the user's orientation for the frame
@@ -100,7 +102,8 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask, const Fit2dOptions& options,
 // the hips on the pelvis and re-measures the upper arms and legs. No-op otherwise (no
 // orientation stated, another class, or the option off). It only post-processes the fit, so it
 // can be applied whenever the orientation becomes known, without fitting again.
-void ApplyOrientationPrior(std::optional<BodyOrientation> orientation, const Fit2dOptions& options,
+void ApplyOrientationPrior(std::optional<BodyOrientation> orientation,
+                           const Fit2dOptions& options,
                            Pose2d* pose);
 
 // Draws the rectangles of the 2D model for `pose` (image coordinates) into `canvas` (value 255),
@@ -111,9 +114,11 @@ void ApplyOrientationPrior(std::optional<BodyOrientation> orientation, const Fit
 // neck and hips at the pelvis, offset across the torso axis by the Table 1 offsets times the
 // torso's horizontal foreshortening |cos yaw| (from torso_width_ratio, see Fit2dOptions).
 // Fills joints_px, segments, torso_width_ratio and height_px; score stays 0.
-Pose2d ComposePose2d(glm::dvec2 pelvis_px, double height_px,
+Pose2d ComposePose2d(glm::dvec2 pelvis_px,
+                     double height_px,
                      const std::array<SegmentEstimate, kNumSegments>& segments,
-                     double torso_width_ratio, double torso_depth_ratio);
+                     double torso_width_ratio,
+                     double torso_depth_ratio);
 void DrawPose2dModel(const Pose2d& pose, double torso_depth_ratio, ImageGray8* canvas);
 
 }  // namespace silmocap

@@ -16,8 +16,10 @@ struct Drawn {
   ImageGray8 mask;
 };
 
-Drawn DrawKnownPose(const std::array<double, kNumSegments>& angles, double height_px = 300.0,
-                    int width = 400, int height = 400) {
+Drawn DrawKnownPose(const std::array<double, kNumSegments>& angles,
+                    double height_px = 300.0,
+                    int width = 400,
+                    int height = 400) {
   std::array<SegmentEstimate, kNumSegments> segs{};
   for (int i = 0; i < kNumSegments; ++i) segs[i].angle_deg = angles[i];
   // The model height equals the bounding-box height only for an upright, straight pose; place
@@ -61,7 +63,8 @@ TEST(FitPose2d, RecoversJointsOfDrawnModelPose) {
 
 double MaxJointError(const Pose2d& a, const Pose2d& b) {
   double m = 0.0;
-  for (int j = 0; j < kNumJoints; ++j) m = std::max(m, glm::length(a.joints_px[j] - b.joints_px[j]));
+  for (int j = 0; j < kNumJoints; ++j)
+    m = std::max(m, glm::length(a.joints_px[j] - b.joints_px[j]));
   return m;
 }
 
@@ -144,7 +147,9 @@ TEST(FitPose2d, EmptyMaskIsNoPerformerError) {
 TEST(FitPose2d, ArmsHiddenInTheTorsoAreFlaggedOccluded) {
   // Arms hanging straight down lie inside the torso's outline: no arm contour.
   std::array<double, kNumSegments> a = ArmsOutLegsApart();
-  for (Segment s : {Segment::kLeftUpperArm, Segment::kLeftLowerArm, Segment::kRightUpperArm,
+  for (Segment s : {Segment::kLeftUpperArm,
+                    Segment::kLeftLowerArm,
+                    Segment::kRightUpperArm,
                     Segment::kRightLowerArm}) {
     a[Index(s)] = 270.0;
   }
@@ -220,17 +225,27 @@ TEST(FitPose2d, ProfileOrientationPriorPutsTheShouldersOnTheTorsoAxis) {
     EXPECT_EQ(jp[Index(j)], jp[Index(Joint::kNeck)]);
     EXPECT_LT(glm::length(jp[Index(j)] - truth.joints_px[Index(j)]), 0.04 * 300.0);
   }
-  for (Joint j : {Joint::kLeftHip, Joint::kRightHip}) EXPECT_EQ(jp[Index(j)], jp[Index(Joint::kPelvis)]);
-  for (Joint j : {Joint::kHeadTop, Joint::kNeck, Joint::kPelvis, Joint::kLeftElbow, Joint::kRightElbow,
-                  Joint::kLeftWrist, Joint::kRightWrist, Joint::kLeftKnee, Joint::kRightKnee,
-                  Joint::kLeftAnkle, Joint::kRightAnkle}) {
+  for (Joint j : {Joint::kLeftHip, Joint::kRightHip})
+    EXPECT_EQ(jp[Index(j)], jp[Index(Joint::kPelvis)]);
+  for (Joint j : {Joint::kHeadTop,
+                  Joint::kNeck,
+                  Joint::kPelvis,
+                  Joint::kLeftElbow,
+                  Joint::kRightElbow,
+                  Joint::kLeftWrist,
+                  Joint::kRightWrist,
+                  Joint::kLeftKnee,
+                  Joint::kRightKnee,
+                  Joint::kLeftAnkle,
+                  Joint::kRightAnkle}) {
     EXPECT_EQ(jp[Index(j)], jw[Index(j)]) << JointName(j);
   }
   // The upper segments are measured again from the moved joints.
   const glm::dvec2 upper = jp[Index(Joint::kLeftElbow)] - jp[Index(Joint::kLeftShoulder)];
   const double model_px = Table1Body(1.0).length(Segment::kLeftUpperArm) * with_prior->height_px;
   EXPECT_NEAR(with_prior->segments[Index(Segment::kLeftUpperArm)].foreshortening,
-              std::min(1.0, glm::length(upper) / model_px), 1e-9);
+              std::min(1.0, glm::length(upper) / model_px),
+              1e-9);
   EXPECT_EQ(with_prior->torso_width_ratio, without->torso_width_ratio);  // still the measurement
   // A frontal class leaves the fit alone.
   const StatusOr<Pose2d> frontal = fit_told(BodyOrientation::kForwardLeft, Fit2dOptions{});

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <system_error>
+#include <utility>
+#include <vector>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
-#include <system_error>
-#include <utility>
-#include <vector>
 
 namespace silmocap {
 namespace {
@@ -48,9 +49,7 @@ StatusOr<ImageRgb8> ToRgb(const cv::Mat& decoded, const std::string& what) {
   } else if (decoded.depth() == CV_16U) {
     decoded.convertTo(depth8, CV_8U, 1.0 / 257.0);
   } else {
-    return DataLoss("{}: unsupported pixel depth (OpenCV depth code {})",
-                    what,
-                    decoded.depth());
+    return DataLoss("{}: unsupported pixel depth (OpenCV depth code {})", what, decoded.depth());
   }
   ImageRgb8 out(depth8.cols, depth8.rows);
   cv::Mat rgb(out.height, out.width, CV_8UC3, out.pixels.data());
@@ -65,38 +64,31 @@ StatusOr<ImageRgb8> ToRgb(const cv::Mat& decoded, const std::string& what) {
       cv::cvtColor(depth8, rgb, cv::COLOR_BGRA2RGB);
       break;
     default:
-      return DataLoss(
-          "{}: unsupported channel count {}", what, depth8.channels());
+      return DataLoss("{}: unsupported channel count {}", what, depth8.channels());
   }
   return out;
 }
 
 // Decodes one image file; every OpenCV exception becomes a Status naming the
 // file.
-StatusOr<ImageRgb8> ReadImage(const std::string& file,
-                              const std::string& what) {
+StatusOr<ImageRgb8> ReadImage(const std::string& file, const std::string& what) {
   try {
     const cv::Mat decoded = cv::imread(file, cv::IMREAD_UNCHANGED);
-    if (decoded.empty())
-      return DataLoss("{}: cannot be decoded (corrupt or unsupported)", what);
+    if (decoded.empty()) return DataLoss("{}: cannot be decoded (corrupt or unsupported)", what);
     return ToRgb(decoded, what);
   } catch (const cv::Exception& e) {
     return DataLoss("{}: OpenCV failed to read it: {}", what, e.what());
   }
 }
 
-Status CheckSameSize(const ImageRgb8& frame,
-                     int width,
-                     int height,
-                     const std::string& what) {
+Status CheckSameSize(const ImageRgb8& frame, int width, int height, const std::string& what) {
   if (frame.width != width || frame.height != height) {
-    return InvalidArgument(
-        "{}: frame size {}x{} differs from the first frame's {}x{}",
-        what,
-        frame.width,
-        frame.height,
-        width,
-        height);
+    return InvalidArgument("{}: frame size {}x{} differs from the first frame's {}x{}",
+                           what,
+                           frame.width,
+                           frame.height,
+                           width,
+                           height);
   }
   return Status::Ok();
 }
@@ -110,8 +102,7 @@ class FolderSource final : public FrameSource {
   StatusOr<bool> Next(ImageRgb8* frame) override {
     if (position_ >= static_cast<int>(files_.size())) return false;
     const std::string& file = files_[position_];
-    const std::string what =
-        fmt::format("image '{}' (frame {})", file, position_);
+    const std::string what = fmt::format("image '{}' (frame {})", file, position_);
     SILMOCAP_ASSIGN_OR_RETURN(ImageRgb8 rgb, ReadImage(file, what));
     if (position_ == 0) {
       width_ = rgb.width;
@@ -154,9 +145,7 @@ class VideoSource final : public FrameSource {
     try {
       capture_.release();
       if (!capture_.open(path_) || !capture_.isOpened()) {
-        return DataLoss(
-            "video '{}': cannot be opened (not a video or unsupported codec)",
-            path_);
+        return DataLoss("video '{}': cannot be opened (not a video or unsupported codec)", path_);
       }
       cv::Mat decoded;
       if (!capture_.read(decoded) || decoded.empty()) {
@@ -167,9 +156,7 @@ class VideoSource final : public FrameSource {
       }
       SILMOCAP_ASSIGN_OR_RETURN(pending_, ToRgb(decoded, FrameName(0)));
     } catch (const cv::Exception& e) {
-      return DataLoss("video '{}': OpenCV failed to open or decode it: {}",
-                      path_,
-                      e.what());
+      return DataLoss("video '{}': OpenCV failed to open or decode it: {}", path_, e.what());
     }
     width_ = pending_.width;
     height_ = pending_.height;
@@ -194,14 +181,11 @@ class VideoSource final : public FrameSource {
         finished_ = true;
         return false;
       }
-      SILMOCAP_ASSIGN_OR_RETURN(ImageRgb8 rgb,
-                                ToRgb(decoded, FrameName(position_)));
-      SILMOCAP_RETURN_IF_ERROR(
-          CheckSameSize(rgb, width_, height_, FrameName(position_)));
+      SILMOCAP_ASSIGN_OR_RETURN(ImageRgb8 rgb, ToRgb(decoded, FrameName(position_)));
+      SILMOCAP_RETURN_IF_ERROR(CheckSameSize(rgb, width_, height_, FrameName(position_)));
       *frame = std::move(rgb);
     } catch (const cv::Exception& e) {
-      return DataLoss(
-          "{}: OpenCV failed to decode it: {}", FrameName(position_), e.what());
+      return DataLoss("{}: OpenCV failed to decode it: {}", FrameName(position_), e.what());
     }
     ++position_;
     return true;
@@ -212,9 +196,7 @@ class VideoSource final : public FrameSource {
     return Reopen();
   }
   int position() const override { return position_; }
-  std::string description() const override {
-    return fmt::format("video '{}'", path_);
-  }
+  std::string description() const override { return fmt::format("video '{}'", path_); }
 
  private:
   std::string FrameName(int index) const {
@@ -232,8 +214,7 @@ class VideoSource final : public FrameSource {
 
 }  // namespace
 
-StatusOr<std::unique_ptr<FrameSource>> FrameSource::Open(
-    const std::string& path) {
+StatusOr<std::unique_ptr<FrameSource>> FrameSource::Open(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (path.empty() || ec || !fs::exists(st)) {
@@ -241,29 +222,23 @@ StatusOr<std::unique_ptr<FrameSource>> FrameSource::Open(
   }
   if (fs::is_directory(st)) {
     std::vector<std::string> files;
-    for (fs::directory_iterator it(path, ec), end; !ec && it != end;
-         it.increment(ec)) {
+    for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
       std::error_code file_ec;
       if (it->is_regular_file(file_ec) && IsImageExtension(it->path())) {
         files.push_back(it->path().string());
       }
     }
-    if (ec)
-      return NotFound(
-          "frame folder '{}': cannot be listed: {}", path, ec.message());
+    if (ec) return NotFound("frame folder '{}': cannot be listed: {}", path, ec.message());
     if (files.empty()) {
-      return NotFound(
-          "frame folder '{}': contains no images (png, jpg, jpeg, bmp)", path);
+      return NotFound("frame folder '{}': contains no images (png, jpg, jpeg, bmp)", path);
     }
     // Sorted by name: a render's frames are zero-padded (000000.png ...), so
     // this is frame order.
     std::sort(files.begin(), files.end());
-    return std::unique_ptr<FrameSource>(
-        new FolderSource(path, std::move(files)));
+    return std::unique_ptr<FrameSource>(new FolderSource(path, std::move(files)));
   }
   if (!fs::is_regular_file(st)) {
-    return InvalidArgument(
-        "frame source '{}': neither a regular file nor a folder", path);
+    return InvalidArgument("frame source '{}': neither a regular file nor a folder", path);
   }
   auto video = std::make_unique<VideoSource>(path);
   SILMOCAP_RETURN_IF_ERROR(video->Reopen());

@@ -1,14 +1,14 @@
 #include "solver/frame_source.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
-#include <string>
-#include <vector>
 
 namespace silmocap {
 namespace {
@@ -18,9 +18,9 @@ namespace fs = std::filesystem;
 // A fresh folder per test, named after it (deterministic, no clock).
 fs::path TestDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       (std::string("silmocap_seg_") + info->test_suite_name() +
-                        "_" + info->name());
+  const fs::path dir =
+      fs::path(::testing::TempDir()) /
+      (std::string("silmocap_seg_") + info->test_suite_name() + "_" + info->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -50,8 +50,7 @@ TEST(FrameSource, ReadsFolderSortedByNameAsRgb) {
   auto source = FrameSource::Open(dir.string());
   ASSERT_TRUE(source.ok()) << source.status().message();
   ImageRgb8 frame;
-  const int expected_rgb[4][3] = {
-      {200, 0, 0}, {0, 200, 0}, {0, 0, 200}, {10, 20, 30}};
+  const int expected_rgb[4][3] = {{200, 0, 0}, {0, 200, 0}, {0, 0, 200}, {10, 20, 30}};
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ((*source)->position(), i);
     auto more = (*source)->Next(&frame);
@@ -59,8 +58,7 @@ TEST(FrameSource, ReadsFolderSortedByNameAsRgb) {
     ASSERT_TRUE(*more);
     ASSERT_EQ(frame.width, 8);
     ASSERT_EQ(frame.height, 6);
-    for (int c = 0; c < 3; ++c)
-      EXPECT_EQ(frame.at(3, 2)[c], expected_rgb[i][c]) << i << " " << c;
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(frame.at(3, 2)[c], expected_rgb[i][c]) << i << " " << c;
   }
   auto end = (*source)->Next(&frame);
   ASSERT_TRUE(end.ok());
@@ -88,17 +86,14 @@ TEST(FrameSource, MismatchedFrameSizeNamesTheFile) {
   ASSERT_TRUE(*(*source)->Next(&frame));
   auto bad = (*source)->Next(&frame);
   ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("002.png"), std::string::npos)
-      << bad.status().message();
-  EXPECT_NE(bad.status().message().find("9x6"), std::string::npos)
-      << bad.status().message();
+  EXPECT_NE(bad.status().message().find("002.png"), std::string::npos) << bad.status().message();
+  EXPECT_NE(bad.status().message().find("9x6"), std::string::npos) << bad.status().message();
 }
 
 TEST(FrameSource, CorruptImageNamesTheFile) {
   const fs::path dir = TestDir();
   WriteSolid(dir / "000.png", 8, 6, 1, 2, 3);
-  WriteBytes(dir / "001.png",
-             std::string("\x89PNG\r\n\x1a\nthis is not a png body", 30));
+  WriteBytes(dir / "001.png", std::string("\x89PNG\r\n\x1a\nthis is not a png body", 30));
   auto source = FrameSource::Open(dir.string());
   ASSERT_TRUE(source.ok());
   ImageRgb8 frame;
@@ -106,8 +101,7 @@ TEST(FrameSource, CorruptImageNamesTheFile) {
   auto bad = (*source)->Next(&frame);
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.status().code(), StatusCode::kDataLoss);
-  EXPECT_NE(bad.status().message().find("001.png"), std::string::npos)
-      << bad.status().message();
+  EXPECT_NE(bad.status().message().find("001.png"), std::string::npos) << bad.status().message();
 }
 
 TEST(FrameSource, MissingPathIsNotFound) {
@@ -130,16 +124,14 @@ TEST(FrameSource, ZeroFrameVideoIsErrorNamingThePath) {
   const fs::path dir = TestDir();
   WriteBytes(dir / "empty.avi", "");
   std::string garbage;
-  for (int i = 0; i < 4096; ++i)
-    garbage.push_back(static_cast<char>((i * 73 + 11) % 256));
+  for (int i = 0; i < 4096; ++i) garbage.push_back(static_cast<char>((i * 73 + 11) % 256));
   WriteBytes(dir / "garbage.avi", garbage);
   for (const char* name : {"empty.avi", "garbage.avi"}) {
     const std::string path = (dir / name).string();
     auto source = FrameSource::Open(path);
     ASSERT_FALSE(source.ok()) << name;
     EXPECT_EQ(source.status().code(), StatusCode::kDataLoss) << name;
-    EXPECT_NE(source.status().message().find(path), std::string::npos)
-        << source.status().message();
+    EXPECT_NE(source.status().message().find(path), std::string::npos) << source.status().message();
   }
 }
 
@@ -147,11 +139,9 @@ TEST(FrameSource, CountsVideoFramesByReading) {
   const fs::path dir = TestDir();
   const std::string path = (dir / "seven.avi").string();
   {
-    cv::VideoWriter writer(
-        path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, {32, 24});
+    cv::VideoWriter writer(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, {32, 24});
     ASSERT_TRUE(writer.isOpened());
-    for (int i = 0; i < 7; ++i)
-      writer.write(cv::Mat(24, 32, CV_8UC3, cv::Scalar(30 * i, 0, 0)));
+    for (int i = 0; i < 7; ++i) writer.write(cv::Mat(24, 32, CV_8UC3, cv::Scalar(30 * i, 0, 0)));
   }
   auto source = FrameSource::Open(path);
   ASSERT_TRUE(source.ok()) << source.status().message();
@@ -170,8 +160,7 @@ TEST(FrameSource, CountsVideoFramesByReading) {
 TEST(FrameSource, RealClipDecodes) {
   // data/video/vtest_100_half.avi: the first 100 frames of OpenCV's vtest.avi
   // at 384x288 (data/video/SOURCES.md).
-  const std::string path =
-      std::string(SILMOCAP_SOURCE_DIR) + "/data/video/vtest_100_half.avi";
+  const std::string path = std::string(SILMOCAP_SOURCE_DIR) + "/data/video/vtest_100_half.avi";
   auto source = FrameSource::Open(path);
   ASSERT_TRUE(source.ok()) << source.status().message();
   ImageRgb8 frame, first;
@@ -194,8 +183,7 @@ TEST(FrameSource, RealClipDecodes) {
   ASSERT_TRUE((*source)->Rewind().ok());
   ASSERT_TRUE(*(*source)->Next(&frame));
   EXPECT_EQ(frame.pixels, first.pixels);
-  EXPECT_NE((*source)->description().find("vtest_100_half.avi"),
-            std::string::npos);
+  EXPECT_NE((*source)->description().find("vtest_100_half.avi"), std::string::npos);
 }
 
 }  // namespace

@@ -49,7 +49,10 @@ double InterpolateAngleDeg(double a_deg, double b_deg, double t) {
   return Wrap360(a_deg + t * delta);
 }
 
-PoseParams InterpolatePose(const PoseParams& a, const PoseParams& b, double t, InterpolationMode mode) {
+PoseParams InterpolatePose(const PoseParams& a,
+                           const PoseParams& b,
+                           double t,
+                           InterpolationMode mode) {
   if (mode == InterpolationMode::kLinear) {
     PoseParams out;
     for (int i = 0; i < 3; ++i) out.v[i] = (1.0 - t) * a.v[i] + t * b.v[i];
@@ -65,7 +68,8 @@ PoseParams InterpolatePose(const PoseParams& a, const PoseParams& b, double t, I
   const SkeletonPose sa = ToSkeleton(a), sb = ToSkeleton(b);
   SkeletonPose out;
   out.pelvis = (1.0 - t) * sa.pelvis + t * sb.pelvis;
-  for (int i = 0; i < kNumSegments; ++i) out.direction[i] = SlerpDirection(sa.direction[i], sb.direction[i], t);
+  for (int i = 0; i < kNumSegments; ++i)
+    out.direction[i] = SlerpDirection(sa.direction[i], sb.direction[i], t);
   const glm::dmat3 frame = glm::mat3_cast(glm::slerp(TorsoFrame(sa), TorsoFrame(sb), t));
   out.direction[Index(Segment::kTorso)] = frame[1];
   out.torso_left = frame[0];

@@ -14,7 +14,10 @@ namespace silmocap {
 //   kSlerp:  spherical interpolation of every segment's unit direction and of the torso frame
 //            (torso direction + left axis as a quaternion), the pelvis linearly; then back to
 //            parameters (core ToParams).
-PoseParams InterpolatePose(const PoseParams& a, const PoseParams& b, double t, InterpolationMode mode);
+PoseParams InterpolatePose(const PoseParams& a,
+                           const PoseParams& b,
+                           double t,
+                           InterpolationMode mode);
 
 // Linear interpolation of the shorter arc between two angles (degrees), wrapped to [0, 360).
 double InterpolateAngleDeg(double a_deg, double b_deg, double t);

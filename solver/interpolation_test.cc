@@ -71,8 +71,10 @@ TEST(InterpolatePose, SlerpMovesDirectionsAtConstantAngularRate) {
   const Segment s = Segment::kLeftUpperArm;
   const double total = std::acos(glm::dot(a.direction[Index(s)], b.direction[Index(s)]));
   for (double t : {0.25, 0.5, 0.75}) {
-    const SkeletonPose m = ToSkeleton(InterpolatePose(PoseA(), PoseB(), t, InterpolationMode::kSlerp));
-    const double from_a = std::acos(std::clamp(glm::dot(a.direction[Index(s)], m.direction[Index(s)]), -1.0, 1.0));
+    const SkeletonPose m =
+        ToSkeleton(InterpolatePose(PoseA(), PoseB(), t, InterpolationMode::kSlerp));
+    const double from_a =
+        std::acos(std::clamp(glm::dot(a.direction[Index(s)], m.direction[Index(s)]), -1.0, 1.0));
     EXPECT_NEAR(from_a, t * total, 1e-6);
     EXPECT_NEAR(glm::length(m.direction[Index(s)]), 1.0, 1e-9);
   }

@@ -11,7 +11,8 @@ namespace silmocap {
 
 Status KeyframeOptions::Validate() const {
   if (every < 1) return InvalidArgument("keyframes.every = {}: must be >= 1", every);
-  if (auto_window < 1) return InvalidArgument("keyframes.auto_window = {}: must be >= 1", auto_window);
+  if (auto_window < 1)
+    return InvalidArgument("keyframes.auto_window = {}: must be >= 1", auto_window);
   if (policy == KeyframePolicy::kList) {
     if (list.empty()) return InvalidArgument("keyframes.list = []: must name at least one frame");
     for (int f : list) {
@@ -30,7 +31,8 @@ StatusOr<KeyframeOptions> ParseKeyframeSpec(const std::string& spec) {
   if (kind == "every") {
     options.policy = KeyframePolicy::kEvery;
     if (!ParseInteger(arg, &options.every)) {
-      return InvalidArgument("keyframe spec '{}': '{}' is not an integer (expected every:K)", spec, arg);
+      return InvalidArgument(
+          "keyframe spec '{}': '{}' is not an integer (expected every:K)", spec, arg);
     }
   } else if (kind == "list") {
     options.policy = KeyframePolicy::kList;
@@ -40,7 +42,8 @@ StatusOr<KeyframeOptions> ParseKeyframeSpec(const std::string& spec) {
       const std::string item = arg.substr(start, comma - start);
       int f = 0;
       if (!ParseInteger(item, &f)) {
-        return InvalidArgument("keyframe spec '{}': '{}' is not an integer (expected list:0,5,9)", spec, item);
+        return InvalidArgument(
+            "keyframe spec '{}': '{}' is not an integer (expected list:0,5,9)", spec, item);
       }
       options.list.push_back(f);
       start = comma + 1;
@@ -50,11 +53,14 @@ StatusOr<KeyframeOptions> ParseKeyframeSpec(const std::string& spec) {
   } else if (kind == "auto") {
     options.policy = KeyframePolicy::kAuto;
     if (has_arg && !ParseInteger(arg, &options.auto_window)) {
-      return InvalidArgument("keyframe spec '{}': '{}' is not an integer (expected auto or auto:W)", spec, arg);
+      return InvalidArgument(
+          "keyframe spec '{}': '{}' is not an integer (expected auto or auto:W)", spec, arg);
     }
   } else {
-    return InvalidArgument("keyframe spec '{}': unknown policy '{}' (expected every:K, list:..., auto[:W])",
-                           spec, kind);
+    return InvalidArgument(
+        "keyframe spec '{}': unknown policy '{}' (expected every:K, list:..., auto[:W])",
+        spec,
+        kind);
   }
   Status valid = options.Validate();
   if (!valid.ok()) return valid.WithContext(fmt::format("keyframe spec '{}'", spec));
@@ -96,8 +102,14 @@ std::vector<int> SelectKeyframeIndices(const std::vector<KeyframeCandidate>& fra
       if (n > 0 && wanted.back() != n - 1) wanted.push_back(n - 1);
       for (int c : wanted) {
         for (int d = 0; d <= k / 2; ++d) {
-          if (usable(c - d)) { keys.push_back(c - d); break; }
-          if (usable(c + d)) { keys.push_back(c + d); break; }
+          if (usable(c - d)) {
+            keys.push_back(c - d);
+            break;
+          }
+          if (usable(c + d)) {
+            keys.push_back(c + d);
+            break;
+          }
         }
       }
       break;

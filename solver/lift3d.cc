@@ -22,7 +22,8 @@ glm::dvec2 ImageDeltaToCamera(const glm::dvec2& from_px, const glm::dvec2& to_px
 }
 
 double ProjectedLengthPx(const Pose2d& pose, Segment s) {
-  return glm::length(pose.joints_px[Index(DistalJoint(s))] - pose.joints_px[Index(ProximalJoint(s))]);
+  return glm::length(pose.joints_px[Index(DistalJoint(s))] -
+                     pose.joints_px[Index(ProximalJoint(s))]);
 }
 
 // Taylor (2000): s must be at least max(projected length / l) or some dZ is imaginary; the bound
@@ -38,9 +39,13 @@ double TaylorMinimumScale(const Pose2d& pose, const BodyDimensions& body) {
 
 // Unit 3D direction of a segment from its image joints (Eq. 5), with the sign of dZ from the
 // user's direction; `clamped` is set when the projected length exceeds l (dZ clamped to 0).
-glm::dvec3 LiftDirection(const glm::dvec2& proximal_px, const glm::dvec2& distal_px,
-                         double length_m, double scale, DepthDirection direction,
-                         double in_plane_ratio, bool* clamped) {
+glm::dvec3 LiftDirection(const glm::dvec2& proximal_px,
+                         const glm::dvec2& distal_px,
+                         double length_m,
+                         double scale,
+                         DepthDirection direction,
+                         double in_plane_ratio,
+                         bool* clamped) {
   const glm::dvec2 d = ImageDeltaToCamera(proximal_px, distal_px) / scale;  // metres
   const double planar2 = glm::dot(d, d);
   const double l2 = length_m * length_m;
@@ -88,8 +93,12 @@ double PickInClass(const std::vector<double>& candidates, BodyOrientation o) {
 }
 
 // Squared mismatch between the shoulder/hip spacing predicted for `yaw_deg` and the one observed.
-double SpacingError(const Pose2d& pose, const glm::dvec3& torso_dir, const BodyDimensions& body,
-                    double scale, double yaw_deg, bool signed_compare) {
+double SpacingError(const Pose2d& pose,
+                    const glm::dvec3& torso_dir,
+                    const BodyDimensions& body,
+                    double scale,
+                    double yaw_deg,
+                    bool signed_compare) {
   const glm::dvec3 left = TorsoLeftFromYaw(torso_dir, yaw_deg);
   const glm::dvec2 left_xy(left.x, left.y);
   double err = 0.0;
@@ -113,9 +122,12 @@ double SpacingError(const Pose2d& pose, const glm::dvec3& torso_dir, const BodyD
 // The spacing mismatch is not monotonic over a class (the profile classes straddle 90 degrees),
 // so search it: sample the class range, refine every local minimum by golden section, and keep
 // the near-best minima as candidates.
-std::vector<double> SpacingCandidates(const Pose2d& pose, BodyOrientation o,
-                                      const glm::dvec3& torso_dir, const BodyDimensions& body,
-                                      double scale, bool signed_compare) {
+std::vector<double> SpacingCandidates(const Pose2d& pose,
+                                      BodyOrientation o,
+                                      const glm::dvec3& torso_dir,
+                                      const BodyDimensions& body,
+                                      double scale,
+                                      bool signed_compare) {
   double lo = 0.0, hi = 0.0;
   OrientationYawRange(o, &lo, &hi);
   const int n = std::max(8, static_cast<int>(std::ceil((hi - lo) / 0.5)));
@@ -192,8 +204,11 @@ Pose2d ToPerformerSided(const Pose2d& pose2d, BodyOrientation orientation, doubl
   return out;
 }
 
-double EstimateTorsoYaw(const Pose2d& pose2d, BodyOrientation orientation,
-                        const glm::dvec3& torso_dir, const BodyDimensions& body, double scale) {
+double EstimateTorsoYaw(const Pose2d& pose2d,
+                        BodyOrientation orientation,
+                        const glm::dvec3& torso_dir,
+                        const BodyDimensions& body,
+                        double scale) {
   const double k = body.torso_depth_ratio;
   const double r = pose2d.torso_width_ratio;
   if (r >= 0.0 && k < 1.0 - 1e-9) {
@@ -220,12 +235,18 @@ double ScaleOf(const Pose2d& p, const Lift3dOptions& options) {
   return TaylorMinimumScale(p, options.body);
 }
 
-glm::dvec3 TorsoDirOf(const Pose2d& p, double s, const EffectiveInputs& inputs,
+glm::dvec3 TorsoDirOf(const Pose2d& p,
+                      double s,
+                      const EffectiveInputs& inputs,
                       const Lift3dOptions& options) {
   bool unused = false;
-  return LiftDirection(p.joints_px[Index(Joint::kPelvis)], p.joints_px[Index(Joint::kNeck)],
-                       options.body.length(Segment::kTorso), s,
-                       inputs.direction[Index(Segment::kTorso)], options.in_plane_ratio, &unused);
+  return LiftDirection(p.joints_px[Index(Joint::kPelvis)],
+                       p.joints_px[Index(Joint::kNeck)],
+                       options.body.length(Segment::kTorso),
+                       s,
+                       inputs.direction[Index(Segment::kTorso)],
+                       options.in_plane_ratio,
+                       &unused);
 }
 
 Status CheckFinite(const Pose2d& pose2d) {
@@ -239,7 +260,8 @@ Status CheckFinite(const Pose2d& pose2d) {
 
 }  // namespace
 
-StatusOr<Pose2d> PerformerSidedForLift(const Pose2d& pose2d, const EffectiveInputs& inputs,
+StatusOr<Pose2d> PerformerSidedForLift(const Pose2d& pose2d,
+                                       const EffectiveInputs& inputs,
                                        const Lift3dOptions& options) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   SILMOCAP_RETURN_IF_ERROR(CheckFinite(pose2d));
@@ -250,12 +272,13 @@ StatusOr<Pose2d> PerformerSidedForLift(const Pose2d& pose2d, const EffectiveInpu
   if (!(s0 > 0.0) || !std::isfinite(s0)) {
     return InvalidArgument("lift3d: degenerate 2D pose (scale {})", s0);
   }
-  const double yaw0 = EstimateTorsoYaw(pose2d, inputs.orientation,
-                                       TorsoDirOf(pose2d, s0, inputs, options), options.body, s0);
+  const double yaw0 = EstimateTorsoYaw(
+      pose2d, inputs.orientation, TorsoDirOf(pose2d, s0, inputs, options), options.body, s0);
   return ToPerformerSided(pose2d, inputs.orientation, yaw0);
 }
 
-StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d, const EffectiveInputs& inputs,
+StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d,
+                                const EffectiveInputs& inputs,
                                 const Lift3dOptions& options) {
   SILMOCAP_ASSIGN_OR_RETURN(Pose2d pose, PerformerSidedForLift(pose2d, inputs, options));
   const BodyDimensions& body = options.body;
@@ -283,8 +306,12 @@ StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d, const EffectiveInputs& inp
         inputs.direction[Index(seg == Segment::kHead ? Segment::kTorso : seg)];
     bool clamped = false;
     skel.direction[i] = LiftDirection(pose.joints_px[Index(ProximalJoint(seg))],
-                                      pose.joints_px[Index(DistalJoint(seg))], body.length(seg), s,
-                                      dir, options.in_plane_ratio, &clamped);
+                                      pose.joints_px[Index(DistalJoint(seg))],
+                                      body.length(seg),
+                                      s,
+                                      dir,
+                                      options.in_plane_ratio,
+                                      &clamped);
     result.clamped[i] = clamped;
     result.num_clamped += clamped ? 1 : 0;
   }

@@ -39,11 +39,11 @@ struct Lift3dOptions {
 };
 
 struct Lift3dResult {
-  PoseParams params;                               // camera frame; pelvis at depth 0
-  std::array<glm::dvec3, kNumJoints> joints3d{};  // forward kinematics of params
-  std::array<glm::dvec2, kNumJoints> joints2d{};  // performer-sided image joints used
+  PoseParams params;                                     // camera frame; pelvis at depth 0
+  std::array<glm::dvec3, kNumJoints> joints3d{};         // forward kinematics of params
+  std::array<glm::dvec2, kNumJoints> joints2d{};         // performer-sided image joints used
   std::array<SegmentEstimate, kNumSegments> segments{};  // performer-sided 2D estimates
-  double scale = 0.0;                              // s (pixels per metre)
+  double scale = 0.0;                                    // s (pixels per metre)
   // Segments whose projected length exceeded the model length (noise): dZ clamped to 0.
   std::array<bool, kNumSegments> clamped{};
   int num_clamped = 0;
@@ -68,20 +68,25 @@ Pose2d ToPerformerSided(const Pose2d& pose2d, BodyOrientation orientation, doubl
 // `torso_dir` is the torso's unit direction (pelvis -> neck, camera frame) and `scale` is s in
 // pixels per metre. For an image-sided pose the spacing is compared by length only; for a
 // performer-sided one the sign of left - right also counts, which settles the profile classes.
-double EstimateTorsoYaw(const Pose2d& pose2d, BodyOrientation orientation,
-                        const glm::dvec3& torso_dir, const BodyDimensions& body, double scale);
+double EstimateTorsoYaw(const Pose2d& pose2d,
+                        BodyOrientation orientation,
+                        const glm::dvec3& torso_dir,
+                        const BodyDimensions& body,
+                        double scale);
 
 // The performer-sided pose LiftTo3d lifts, before the user's joint overrides: an image-sided
 // pose is relabelled by ToPerformerSided with the yaw EstimateTorsoYaw reads from it (scale per
 // `options.scale_source`, torso sign from `inputs`); a performer-sided pose is returned as is.
 // Exposed so that whoever corrects joints (a person, or eval's simulated user) names them with
 // the sides the solver will use. Fails on a degenerate pose (non-positive scale).
-StatusOr<Pose2d> PerformerSidedForLift(const Pose2d& pose2d, const EffectiveInputs& inputs,
+StatusOr<Pose2d> PerformerSidedForLift(const Pose2d& pose2d,
+                                       const EffectiveInputs& inputs,
                                        const Lift3dOptions& options);
 
 // `inputs` are the user inputs in effect at this frame (orientation, directions, and joint
 // overrides, which replace the corresponding 2D joints before lifting).
-StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d, const EffectiveInputs& inputs,
+StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d,
+                                const EffectiveInputs& inputs,
                                 const Lift3dOptions& options);
 
 }  // namespace silmocap

@@ -51,7 +51,8 @@ Projected ProjectPose(const PoseParams& truth, const BodyDimensions& body) {
   for (int i = 0; i < kNumSegments; ++i) {
     const Segment s = SegmentAt(i);
     if (s == Segment::kHead) continue;
-    out.inputs.direction[i] = truth.tilt_deg(s) >= 0.0 ? DepthDirection::kToward : DepthDirection::kAway;
+    out.inputs.direction[i] =
+        truth.tilt_deg(s) >= 0.0 ? DepthDirection::kToward : DepthDirection::kAway;
   }
   return out;
 }
@@ -61,7 +62,9 @@ double AngleBetweenDeg(const glm::dvec3& a, const glm::dvec3& b) {
   return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
 }
 
-void ExpectSameShape(const Lift3dResult& lifted, const PoseParams& truth, const Projected& p,
+void ExpectSameShape(const Lift3dResult& lifted,
+                     const PoseParams& truth,
+                     const Projected& p,
                      const BodyDimensions& body) {
   const SkeletonPose a = ToSkeleton(lifted.params);
   const SkeletonPose b = ToSkeleton(truth);
@@ -124,9 +127,11 @@ TEST_P(LiftKnownPoseOblique, ImageSidedWithTorsoWidthRatioRecoversJoints) {
 }
 
 // One yaw in each of the six classes, away from the bin edges.
-INSTANTIATE_TEST_SUITE_P(SixClasses, LiftKnownPose,
+INSTANTIATE_TEST_SUITE_P(SixClasses,
+                         LiftKnownPose,
                          ::testing::Values(-30.0, 35.0, 80.0, -100.0, 150.0, -140.0));
-INSTANTIATE_TEST_SUITE_P(FourObliqueClasses, LiftKnownPoseOblique,
+INSTANTIATE_TEST_SUITE_P(FourObliqueClasses,
+                         LiftKnownPoseOblique,
                          ::testing::Values(-30.0, 35.0, 150.0, -140.0));
 
 TEST(EstimateTorsoYaw, ProfileWidthRatioIsAmbiguousButStaysInClass) {
@@ -208,7 +213,8 @@ TEST(LiftTo3d, DirectionInputChoosesTheSignOfTilt) {
   options.in_plane_ratio = 1.0;  // Eq. (5) exactly, as the paper; the in-plane rule is tested below
   StatusOr<Lift3dResult> r = LiftTo3d(p.pose2d, p.inputs, options);
   ASSERT_TRUE(r.ok());
-  EXPECT_NEAR(r->params.tilt_deg(Segment::kLeftUpperArm), -truth.tilt_deg(Segment::kLeftUpperArm), 1e-6);
+  EXPECT_NEAR(
+      r->params.tilt_deg(Segment::kLeftUpperArm), -truth.tilt_deg(Segment::kLeftUpperArm), 1e-6);
 }
 
 TEST(LiftTo3d, JointOverridesReplaceAutomaticJoints) {
@@ -241,13 +247,22 @@ TEST(ToPerformerSided, SwapsWhenFacingTheCameraOnly) {
   const Pose2d backward = ToPerformerSided(p, BodyOrientation::kBackwardLeft, -150.0);
   EXPECT_EQ(backward.joints_px[Index(Joint::kLeftWrist)].x, 10.0);
   // Profile: decided by the yaw within the class.
-  EXPECT_EQ(ToPerformerSided(p, BodyOrientation::kRight, 80.0).joints_px[Index(Joint::kLeftWrist)].x, 90.0);
-  EXPECT_EQ(ToPerformerSided(p, BodyOrientation::kRight, 100.0).joints_px[Index(Joint::kLeftWrist)].x, 10.0);
-  EXPECT_EQ(ToPerformerSided(p, BodyOrientation::kLeft, -80.0).joints_px[Index(Joint::kLeftWrist)].x, 90.0);
+  EXPECT_EQ(
+      ToPerformerSided(p, BodyOrientation::kRight, 80.0).joints_px[Index(Joint::kLeftWrist)].x,
+      90.0);
+  EXPECT_EQ(
+      ToPerformerSided(p, BodyOrientation::kRight, 100.0).joints_px[Index(Joint::kLeftWrist)].x,
+      10.0);
+  EXPECT_EQ(
+      ToPerformerSided(p, BodyOrientation::kLeft, -80.0).joints_px[Index(Joint::kLeftWrist)].x,
+      90.0);
   // Performer-sided input is left alone.
   Pose2d performer = p;
   performer.image_sided = false;
-  EXPECT_EQ(ToPerformerSided(performer, BodyOrientation::kForwardLeft, 0.0).joints_px[Index(Joint::kLeftWrist)].x, 10.0);
+  EXPECT_EQ(ToPerformerSided(performer, BodyOrientation::kForwardLeft, 0.0)
+                .joints_px[Index(Joint::kLeftWrist)]
+                .x,
+            10.0);
 }
 
 TEST(EstimateTorsoYaw, WidthRatioPicksTheCandidateInTheClass) {

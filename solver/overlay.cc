@@ -24,7 +24,9 @@ cv::Scalar SegmentColour(Segment s) {
 
 }  // namespace
 
-ImageRgb8 DrawOverlay(const ImageRgb8& frame, const ImageGray8& silhouette, const SolvedFrame& solved) {
+ImageRgb8 DrawOverlay(const ImageRgb8& frame,
+                      const ImageGray8& silhouette,
+                      const SolvedFrame& solved) {
   ImageRgb8 out = frame;
   if (out.empty()) return out;
   const bool has_mask = silhouette.width == frame.width && silhouette.height == frame.height &&
@@ -45,20 +47,39 @@ ImageRgb8 DrawOverlay(const ImageRgb8& frame, const ImageGray8& silhouette, cons
       const Segment s = SegmentAt(i);
       const glm::dvec2 a = solved.joints2d[Index(ProximalJoint(s))];
       const glm::dvec2 b = solved.joints2d[Index(DistalJoint(s))];
-      cv::line(m, cv::Point2d(a.x, a.y), cv::Point2d(b.x, b.y), SegmentColour(s), thickness + 1, cv::LINE_AA);
+      cv::line(m,
+               cv::Point2d(a.x, a.y),
+               cv::Point2d(b.x, b.y),
+               SegmentColour(s),
+               thickness + 1,
+               cv::LINE_AA);
     }
     for (const glm::dvec2& j : solved.joints2d) {
-      cv::circle(m, cv::Point2d(j.x, j.y), thickness + 2, cv::Scalar(255, 255, 255), cv::FILLED, cv::LINE_AA);
+      cv::circle(m,
+                 cv::Point2d(j.x, j.y),
+                 thickness + 2,
+                 cv::Scalar(255, 255, 255),
+                 cv::FILLED,
+                 cv::LINE_AA);
     }
   }
-  const std::string caption = fmt::format("frame {} {}{}", solved.frame, solved.status, solved.keyframe ? " (key)" : "");
-  cv::putText(m, caption, cv::Point(8, 8 + 14 * thickness), cv::FONT_HERSHEY_SIMPLEX, 0.5 * thickness,
-              cv::Scalar(255, 255, 255), thickness, cv::LINE_AA);
+  const std::string caption =
+      fmt::format("frame {} {}{}", solved.frame, solved.status, solved.keyframe ? " (key)" : "");
+  cv::putText(m,
+              caption,
+              cv::Point(8, 8 + 14 * thickness),
+              cv::FONT_HERSHEY_SIMPLEX,
+              0.5 * thickness,
+              cv::Scalar(255, 255, 255),
+              thickness,
+              cv::LINE_AA);
   return out;
 }
 
 ContactSheet::ContactSheet(int tiles, int columns, int tile_width, int tile_height)
-    : columns_(std::max(1, columns)), tile_width_(std::max(1, tile_width)), tile_height_(std::max(1, tile_height)) {
+    : columns_(std::max(1, columns)),
+      tile_width_(std::max(1, tile_width)),
+      tile_height_(std::max(1, tile_height)) {
   const int n = std::max(1, tiles);
   const int cols = std::min(columns_, n);
   const int rows = (n + columns_ - 1) / columns_;
@@ -72,8 +93,14 @@ void ContactSheet::Set(int index, const ImageRgb8& overlay, int frame) {
   cv::Mat sheet = View(sheet_);
   cv::Mat cell = sheet(cv::Rect(x0, y0, tile_width_, tile_height_));
   cv::resize(View(overlay), cell, cell.size(), 0, 0, cv::INTER_AREA);
-  cv::putText(cell, fmt::format("{}", frame), cv::Point(6, tile_height_ - 8), cv::FONT_HERSHEY_SIMPLEX, 0.7,
-              cv::Scalar(255, 255, 0), 2, cv::LINE_AA);
+  cv::putText(cell,
+              fmt::format("{}", frame),
+              cv::Point(6, tile_height_ - 8),
+              cv::FONT_HERSHEY_SIMPLEX,
+              0.7,
+              cv::Scalar(255, 255, 0),
+              2,
+              cv::LINE_AA);
 }
 
 }  // namespace silmocap

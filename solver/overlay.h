@@ -13,7 +13,9 @@ namespace silmocap {
 // tinted green, the model's segments drawn between `solved.joints2d` (performer's left in red,
 // right in blue, torso and head in yellow), joints as dots, and a caption with the frame number
 // and status.
-ImageRgb8 DrawOverlay(const ImageRgb8& frame, const ImageGray8& silhouette, const SolvedFrame& solved);
+ImageRgb8 DrawOverlay(const ImageRgb8& frame,
+                      const ImageGray8& silhouette,
+                      const SolvedFrame& solved);
 
 // A grid of `tiles` cells of tile_width x tile_height pixels, `columns` per row, filled one cell
 // at a time (so only the sheet itself is held, not the overlays).

@@ -3,9 +3,9 @@
 // background, a moving rectangle, sensor noise). The full pipeline floor is >=
 // 50 frames/s at 640x480 on both cores, so this stage should take well under 10
 // ms per frame.
-#include <benchmark/benchmark.h>
-
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "solver/background.h"
 #include "solver/segmentation_testing.h"
@@ -17,8 +17,7 @@ namespace {
 constexpr int kSequenceFrames = 64;
 
 std::vector<ImageRgb8> MakeSequence(int width, int height) {
-  const ImageRgb8 background =
-      testing::MakeTexturedBackground(width, height, 11);
+  const ImageRgb8 background = testing::MakeTexturedBackground(width, height, 11);
   std::vector<ImageRgb8> frames;
   frames.reserve(kSequenceFrames);
   const int box_w = width / 8, box_h = height / 2;
@@ -26,14 +25,9 @@ std::vector<ImageRgb8> MakeSequence(int width, int height) {
     // Walks right and back (a ping-pong), so the sequence can loop without a
     // jump.
     const int phase = t < kSequenceFrames / 2 ? t : kSequenceFrames - 1 - t;
-    const int x = width / 16 +
-                  phase * (width - box_w - width / 8) / (kSequenceFrames / 2);
-    frames.push_back(
-        testing::ComposeFrame(background,
-                              BoundingBox{x, height / 4, box_w, box_h},
-                              testing::RectanglePaint{},
-                              3,
-                              t));
+    const int x = width / 16 + phase * (width - box_w - width / 8) / (kSequenceFrames / 2);
+    frames.push_back(testing::ComposeFrame(
+        background, BoundingBox{x, height / 4, box_w, box_h}, testing::RectanglePaint{}, 3, t));
   }
   return frames;
 }
@@ -66,8 +60,7 @@ void RunBackgroundSilhouette(benchmark::State& state, BackgroundMethod method) {
   size_t t = 1;
   int found = 0;
   for (auto _ : state) {
-    auto mask = (*model)->Apply(frames[t++ % frames.size()],
-                                silhouette_options.threshold);
+    auto mask = (*model)->Apply(frames[t++ % frames.size()], silhouette_options.threshold);
     if (!mask.ok()) {
       state.SkipWithError(mask.status().message().c_str());
       return;
@@ -80,18 +73,14 @@ void RunBackgroundSilhouette(benchmark::State& state, BackgroundMethod method) {
   // items_per_second is frames per second.
   state.SetItemsProcessed(state.iterations());
   state.counters["found_fraction"] =
-      state.iterations() > 0 ? static_cast<double>(found) / state.iterations()
-                             : 0.0;
+      state.iterations() > 0 ? static_cast<double>(found) / state.iterations() : 0.0;
 }
 
 // The paper's method (Collins et al. style background, Sec. 3.2), the default.
 void BM_BackgroundSilhouette(benchmark::State& state) {
   RunBackgroundSilhouette(state, BackgroundMethod::kCollins);
 }
-BENCHMARK(BM_BackgroundSilhouette)
-    ->Args({640, 480})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_BackgroundSilhouette)->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The alternatives, for comparison.
 void BM_BackgroundSilhouetteMedian(benchmark::State& state) {

@@ -24,8 +24,7 @@ inline uint32_t Hash32(uint32_t x) {
 }
 inline uint8_t HashByte(uint32_t seed, uint32_t a, uint32_t b, uint32_t c) {
   return static_cast<uint8_t>(
-      Hash32(seed * 0x9e3779b9U ^ Hash32(a * 73856093U ^ b * 19349663U ^ c)) >>
-      24);
+      Hash32(seed * 0x9e3779b9U ^ Hash32(a * 73856093U ^ b * 19349663U ^ c)) >> 24);
 }
 
 // Background texture: 8x8 blocks of random colours plus a little per-pixel
@@ -37,8 +36,7 @@ inline ImageRgb8 MakeTexturedBackground(int width, int height, uint32_t seed) {
       for (int c = 0; c < 3; ++c) {
         const int block = 40 + HashByte(seed, x / 8, y / 8, c) * 170 / 255;
         const int grain = HashByte(seed + 1, x, y, c) % 11 - 5;
-        image.at(x, y)[c] =
-            static_cast<uint8_t>(std::clamp(block + grain, 0, 255));
+        image.at(x, y)[c] = static_cast<uint8_t>(std::clamp(block + grain, 0, 255));
       }
     }
   }
@@ -61,27 +59,21 @@ inline ImageRgb8 ComposeFrame(const ImageRgb8& background,
                               int noise,
                               uint32_t noise_seed) {
   ImageRgb8 frame = background;
-  for (int y = std::max(0, box.y);
-       y < std::min(frame.height, box.y + box.height);
-       ++y) {
-    for (int x = std::max(0, box.x);
-         x < std::min(frame.width, box.x + box.width);
-         ++x) {
+  for (int y = std::max(0, box.y); y < std::min(frame.height, box.y + box.height); ++y) {
+    for (int x = std::max(0, box.x); x < std::min(frame.width, box.x + box.width); ++x) {
       for (int c = 0; c < 3; ++c) {
-        frame.at(x, y)[c] = paint.textured
-                                ? HashByte(paint.seed, x - box.x, y - box.y, c)
-                                : paint.rgb[c];
+        frame.at(x, y)[c] =
+            paint.textured ? HashByte(paint.seed, x - box.x, y - box.y, c) : paint.rgb[c];
       }
     }
   }
   if (noise > 0) {
     for (size_t i = 0; i < frame.pixels.size(); ++i) {
-      const int n = static_cast<int>(Hash32(noise_seed * 2654435761U ^
-                                            Hash32(static_cast<uint32_t>(i))) %
-                                     (2 * noise + 1)) -
-                    noise;
-      frame.pixels[i] =
-          static_cast<uint8_t>(std::clamp(frame.pixels[i] + n, 0, 255));
+      const int n =
+          static_cast<int>(Hash32(noise_seed * 2654435761U ^ Hash32(static_cast<uint32_t>(i))) %
+                           (2 * noise + 1)) -
+          noise;
+      frame.pixels[i] = static_cast<uint8_t>(std::clamp(frame.pixels[i] + n, 0, 255));
     }
   }
   return frame;
@@ -90,10 +82,8 @@ inline ImageRgb8 ComposeFrame(const ImageRgb8& background,
 // 1 inside `box`, else 0 (as a 0/255 mask).
 inline ImageGray8 BoxMask(int width, int height, const BoundingBox& box) {
   ImageGray8 mask(width, height);
-  for (int y = std::max(0, box.y); y < std::min(height, box.y + box.height);
-       ++y) {
-    for (int x = std::max(0, box.x); x < std::min(width, box.x + box.width);
-         ++x) {
+  for (int y = std::max(0, box.y); y < std::min(height, box.y + box.height); ++y) {
+    for (int x = std::max(0, box.x); x < std::min(width, box.x + box.width); ++x) {
       mask.at(x, y) = 255;
     }
   }

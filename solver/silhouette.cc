@@ -4,56 +4,48 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-#include <vector>
 
 namespace silmocap {
 namespace {
 
-constexpr double kMaxColourDistance =
-    442.0;  // sqrt(3) * 255 = 441.7, rounded up
+constexpr double kMaxColourDistance = 442.0;  // sqrt(3) * 255 = 441.7, rounded up
 constexpr int kMaxMorphRadiusPx = 50;
 
 }  // namespace
 
 Status SilhouetteOptions::Validate() const {
   if (!(threshold >= 0.0 && threshold <= kMaxColourDistance)) {
-    return InvalidArgument("silhouette.threshold = {}: must be in [0, 442]",
-                           threshold);
+    return InvalidArgument("silhouette.threshold = {}: must be in [0, 442]", threshold);
   }
   if (morph_radius_px < 0 || morph_radius_px > kMaxMorphRadiusPx) {
     return InvalidArgument(
-        "silhouette.morph_radius_px = {}: must be in [0, {}]",
-        morph_radius_px,
-        kMaxMorphRadiusPx);
+        "silhouette.morph_radius_px = {}: must be in [0, {}]", morph_radius_px, kMaxMorphRadiusPx);
   }
   if (!(min_area_fraction >= 0.0 && min_area_fraction <= 1.0)) {
-    return InvalidArgument(
-        "silhouette.min_area_fraction = {}: must be in [0, 1]",
-        min_area_fraction);
+    return InvalidArgument("silhouette.min_area_fraction = {}: must be in [0, 1]",
+                           min_area_fraction);
   }
   return Status::Ok();
 }
 
-StatusOr<SilhouetteResult> SilhouetteExtractor::Extract(
-    const ImageGray8& foreground) {
+StatusOr<SilhouetteResult> SilhouetteExtractor::Extract(const ImageGray8& foreground) {
   SILMOCAP_RETURN_IF_ERROR(options_.Validate());
   if (foreground.empty() ||
-      foreground.pixels.size() !=
-          static_cast<size_t>(foreground.width) * foreground.height) {
-    return InvalidArgument(
-        "silhouette: foreground mask {}x{} is empty or its buffer has {} bytes",
-        foreground.width,
-        foreground.height,
-        foreground.pixels.size());
+      foreground.pixels.size() != static_cast<size_t>(foreground.width) * foreground.height) {
+    return InvalidArgument("silhouette: foreground mask {}x{} is empty or its buffer has {} bytes",
+                           foreground.width,
+                           foreground.height,
+                           foreground.pixels.size());
   }
   const int width = foreground.width, height = foreground.height;
   SilhouetteResult result;
   result.mask = ImageGray8(width, height);
   try {
-    const cv::Mat raw(
-        height, width, CV_8UC1, const_cast<uint8_t*>(foreground.pixels.data()));
+    const cv::Mat raw(height, width, CV_8UC1, const_cast<uint8_t*>(foreground.pixels.data()));
     cv::Mat binary;
     cv::compare(raw, 0, binary, cv::CMP_GT);
     if (options_.morph_radius_px > 0) {
@@ -61,8 +53,7 @@ StatusOr<SilhouetteResult> SilhouetteExtractor::Extract(
       // (Sec. 3.2 only says the thresholded difference is the silhouette; the
       // clean-up is ours).
       const int size = 2 * options_.morph_radius_px + 1;
-      const cv::Mat kernel =
-          cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(size, size));
+      const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(size, size));
       cv::morphologyEx(binary, binary, cv::MORPH_OPEN, kernel);
       cv::morphologyEx(binary, binary, cv::MORPH_CLOSE, kernel);
     }
@@ -71,12 +62,9 @@ StatusOr<SilhouetteResult> SilhouetteExtractor::Extract(
     // connectedComponentsWithStats on a 640x480 mask, which accumulates
     // statistics over every background pixel too.
     std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(
-        binary, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    cv::findContours(binary, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
     const double min_area =
-        std::max(1.0,
-                 std::ceil(options_.min_area_fraction *
-                           static_cast<double>(width) * height));
+        std::max(1.0, std::ceil(options_.min_area_fraction * static_cast<double>(width) * height));
     int best = -1;
     double best_score = -std::numeric_limits<double>::infinity();
     double best_cx = 0.0, best_cy = 0.0;
@@ -116,8 +104,7 @@ StatusOr<SilhouetteResult> SilhouetteExtractor::Extract(
     cv::Mat mask(height, width, CV_8UC1, result.mask.pixels.data());
     // Filling the outer contour fills every hole of the component (e.g. where
     // the performer's colour matches the background).
-    cv::drawContours(
-        mask, contours, best, cv::Scalar(255), cv::FILLED, cv::LINE_8);
+    cv::drawContours(mask, contours, best, cv::Scalar(255), cv::FILLED, cv::LINE_8);
     if (!options_.fill_holes) cv::bitwise_and(mask, binary, mask);
     const cv::Rect box = cv::boundingRect(contours[best]);
     result.performer_found = true;
@@ -125,10 +112,8 @@ StatusOr<SilhouetteResult> SilhouetteExtractor::Extract(
     // Exact pixel statistics of the kept silhouette, over its box only.
     const cv::Moments pixels = cv::moments(mask(box), /*binaryImage=*/true);
     result.area_px = static_cast<int>(std::lround(pixels.m00));
-    result.centroid_x =
-        pixels.m00 > 0 ? box.x + pixels.m10 / pixels.m00 : best_cx;
-    result.centroid_y =
-        pixels.m00 > 0 ? box.y + pixels.m01 / pixels.m00 : best_cy;
+    result.centroid_x = pixels.m00 > 0 ? box.x + pixels.m10 / pixels.m00 : best_cx;
+    result.centroid_y = pixels.m00 > 0 ? box.y + pixels.m01 / pixels.m00 : best_cy;
   } catch (const cv::Exception& e) {
     return Internal("silhouette: OpenCV failed: {}", e.what());
   }

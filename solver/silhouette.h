@@ -46,8 +46,7 @@ struct SilhouetteResult {
 // Stateful only for track_previous.
 class SilhouetteExtractor {
  public:
-  explicit SilhouetteExtractor(const SilhouetteOptions& options)
-      : options_(options) {}
+  explicit SilhouetteExtractor(const SilhouetteOptions& options) : options_(options) {}
   // `foreground` is the raw foreground mask from BackgroundModel::Apply
   // (non-zero = foreground). Errors: invalid options, an empty mask or a pixel
   // buffer of the wrong size. A frame without a component of at least

@@ -1,9 +1,9 @@
 #include "solver/silhouette.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "solver/segmentation_testing.h"
 
@@ -22,8 +22,7 @@ ImageGray8 PersonShape(int width, int height, int cx, int top) {
   };
   for (int y = top; y < top + 20; ++y) {
     for (int x = cx - 10; x <= cx + 10; ++x) {
-      if ((x - cx) * (x - cx) + (y - top - 10) * (y - top - 10) <= 100)
-        set(x, y);
+      if ((x - cx) * (x - cx) + (y - top - 10) * (y - top - 10) <= 100) set(x, y);
     }
   }
   for (int y = top + 20; y < top + 80; ++y) {
@@ -157,8 +156,7 @@ TEST(ExtractSilhouette, FillsHolesButNotBorderConnectedBackground) {
     auto result = extractor.Extract(ring);
     ASSERT_TRUE(result.ok());
     ASSERT_TRUE(result->performer_found);
-    EXPECT_EQ(result->mask.at(50, 40), fill ? 255 : 0)
-        << "ring hole, fill " << fill;
+    EXPECT_EQ(result->mask.at(50, 40), fill ? 255 : 0) << "ring hole, fill " << fill;
     EXPECT_EQ(result->mask.at(50, 95), 0) << "between the legs, fill " << fill;
   }
 }
@@ -167,16 +165,13 @@ TEST(SilhouetteOptions, ValidateNamesFieldValueAndConstraint) {
   EXPECT_TRUE(SilhouetteOptions{}.Validate().ok());
   SilhouetteOptions o;
   o.threshold = -1;
-  EXPECT_EQ(o.Validate().message(),
-            "silhouette.threshold = -1: must be in [0, 442]");
+  EXPECT_EQ(o.Validate().message(), "silhouette.threshold = -1: must be in [0, 442]");
   o = {};
   o.morph_radius_px = -2;
-  EXPECT_EQ(o.Validate().message(),
-            "silhouette.morph_radius_px = -2: must be in [0, 50]");
+  EXPECT_EQ(o.Validate().message(), "silhouette.morph_radius_px = -2: must be in [0, 50]");
   o = {};
   o.min_area_fraction = 1.5;
-  EXPECT_EQ(o.Validate().message(),
-            "silhouette.min_area_fraction = 1.5: must be in [0, 1]");
+  EXPECT_EQ(o.Validate().message(), "silhouette.min_area_fraction = 1.5: must be in [0, 1]");
   o = {};
   o.threshold = std::nan("");
   EXPECT_FALSE(o.Validate().ok());
@@ -186,8 +181,7 @@ TEST(SilhouetteOptions, ValidateNamesFieldValueAndConstraint) {
   SilhouetteExtractor extractor(o);
   auto result = extractor.Extract(ImageGray8(8, 8));
   ASSERT_FALSE(result.ok());
-  EXPECT_NE(result.status().message().find("silhouette.threshold = 500"),
-            std::string::npos);
+  EXPECT_NE(result.status().message().find("silhouette.threshold = 500"), std::string::npos);
 }
 
 TEST(ExtractSilhouette, RejectsMalformedMask) {

@@ -75,7 +75,8 @@ OverlapCounts CountRowGeneric(const uint64_t* s, const uint64_t* m, int words) {
 // The build targets baseline x86-64, where std::popcount is a library call (a third of the fit's
 // time); this copy uses the POPCNT instruction and is chosen at run time when the CPU has it.
 __attribute__((target("popcnt"))) OverlapCounts CountRowPopcnt(const uint64_t* s,
-                                                               const uint64_t* m, int words) {
+                                                               const uint64_t* m,
+                                                               int words) {
   return CountRowWith(s, m, words, [](uint64_t v) { return __builtin_popcountll(v); });
 }
 bool HasPopcnt() {

@@ -19,7 +19,9 @@ struct BitMask {
 
   BitMask() = default;
   BitMask(int w, int h)
-      : width(w), height(h), words_per_row((w + 63) / 64),
+      : width(w),
+        height(h),
+        words_per_row((w + 63) / 64),
         words(static_cast<size_t>(h) * ((w + 63) / 64), 0) {}
   uint64_t* row(int y) { return &words[static_cast<size_t>(y) * words_per_row]; }
   const uint64_t* row(int y) const { return &words[static_cast<size_t>(y) * words_per_row]; }

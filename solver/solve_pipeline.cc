@@ -56,7 +56,8 @@ Status SolverOptions::Validate() const {
   return Status::Ok();
 }
 
-StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source, const SolverOptions& options,
+StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source,
+                                               const SolverOptions& options,
                                                const ProgressCallback& progress,
                                                const FrameObserver& observer,
                                                const UserInputs* inputs) {
@@ -101,11 +102,13 @@ StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source, const Solver
   return out;
 }
 
-std::vector<int> SelectKeyframes(const std::vector<Frame2d>& frames, const KeyframeOptions& options) {
+std::vector<int> SelectKeyframes(const std::vector<Frame2d>& frames,
+                                 const KeyframeOptions& options) {
   std::vector<KeyframeCandidate> c(frames.size());
   for (size_t i = 0; i < frames.size(); ++i) {
     c[i].usable = frames[i].status == "ok";
-    for (const SegmentEstimate& e : frames[i].pose.segments) c[i].occluded_count += e.occluded ? 1 : 0;
+    for (const SegmentEstimate& e : frames[i].pose.segments)
+      c[i].occluded_count += e.occluded ? 1 : 0;
     c[i].score = frames[i].pose.score;
   }
   return SelectKeyframeIndices(c, options);
@@ -133,7 +136,8 @@ StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& fr
     StatusOr<Lift3dResult> r = LiftTo3d(frames[k].pose, inputs.At(frames[k].frame), options.lift3d);
     SolvedFrame& f = out[k];
     f.keyframe = true;
-    f.time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    f.time_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!r.ok()) {
       f.status = "failed";
       continue;
@@ -167,7 +171,8 @@ StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& fr
     if (frames[i].status == "ok") {
       f.status = "interpolated";
       const EffectiveInputs in = inputs.At(frames[i].frame);
-      f.segments = ToPerformerSided(frames[i].pose, in.orientation, f.params.torso_yaw_deg()).segments;
+      f.segments =
+          ToPerformerSided(frames[i].pose, in.orientation, f.params.torso_yaw_deg()).segments;
     }
   }
   return out;
@@ -183,19 +188,25 @@ double VideoFrameRate(const std::string& path) {
   }
 }
 
-Status WriteSolveOutputs(FrameSource& source, const std::vector<Frame2d>& frames,
-                         const std::vector<SolvedFrame>& solved, const SolverOptions& options,
-                         double fps, const std::string& out_dir, bool write_overlays) {
+Status WriteSolveOutputs(FrameSource& source,
+                         const std::vector<Frame2d>& frames,
+                         const std::vector<SolvedFrame>& solved,
+                         const SolverOptions& options,
+                         double fps,
+                         const std::string& out_dir,
+                         bool write_overlays) {
   namespace fs = std::filesystem;
   if (solved.empty()) return InvalidArgument("write outputs: no solved frames");
   if (frames.size() != solved.size()) {
-    return InvalidArgument("write outputs: {} 2D frames but {} solved frames", frames.size(), solved.size());
+    return InvalidArgument(
+        "write outputs: {} 2D frames but {} solved frames", frames.size(), solved.size());
   }
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) return Internal("{}: cannot create directory ({})", out_dir, ec.message());
 
-  SILMOCAP_ASSIGN_OR_RETURN(auto poses, AtomicFileWriter::Open((fs::path(out_dir) / "poses.jsonl").string()));
+  SILMOCAP_ASSIGN_OR_RETURN(auto poses,
+                            AtomicFileWriter::Open((fs::path(out_dir) / "poses.jsonl").string()));
   for (const SolvedFrame& f : solved) SILMOCAP_RETURN_IF_ERROR(poses->WriteLine(ToJsonLine(f)));
   SILMOCAP_RETURN_IF_ERROR(poses->Commit());
 
@@ -203,8 +214,8 @@ Status WriteSolveOutputs(FrameSource& source, const std::vector<Frame2d>& frames
   std::vector<SkeletonPose> skeletons;
   skeletons.reserve(solved.size());
   for (const SolvedFrame& f : solved) skeletons.push_back(ToSkeleton(f.params));
-  SILMOCAP_RETURN_IF_ERROR(
-      WriteModelBvh((fs::path(out_dir) / "motion.bvh").string(), skeletons, options.lift3d.body, fps));
+  SILMOCAP_RETURN_IF_ERROR(WriteModelBvh(
+      (fs::path(out_dir) / "motion.bvh").string(), skeletons, options.lift3d.body, fps));
 
   if (!write_overlays) return Status::Ok();
   const fs::path overlay_dir = fs::path(out_dir) / "overlays";
@@ -232,7 +243,9 @@ Status WriteSolveOutputs(FrameSource& source, const std::vector<Frame2d>& frames
     SILMOCAP_ASSIGN_OR_RETURN(const bool more, source.Next(&frame));
     if (!more) {
       return FailedPrecondition("{}: ended after {} frames on the second pass (expected {})",
-                                source.description(), index, solved.size());
+                                source.description(),
+                                index,
+                                solved.size());
     }
     // Re-extract the silhouette (same options, same warm-up: the same mask as the 2D pass).
     SILMOCAP_ASSIGN_OR_RETURN(ImageGray8 fg, sil.model->Apply(frame, options.silhouette.threshold));
@@ -244,14 +257,16 @@ Status WriteSolveOutputs(FrameSource& source, const std::vector<Frame2d>& frames
     if (it != tiles.end()) {
       if (!sheet) {
         const int tile_w = 320;
-        const int tile_h = std::max(1, static_cast<int>(std::lround(320.0 * frame.height / frame.width)));
+        const int tile_h =
+            std::max(1, static_cast<int>(std::lround(320.0 * frame.height / frame.width)));
         sheet = std::make_unique<ContactSheet>(num_tiles, 6, tile_w, tile_h);
       }
       sheet->Set(static_cast<int>(it - tiles.begin()), overlay, solved[index].frame);
     }
   }
   if (sheet) {
-    SILMOCAP_RETURN_IF_ERROR(WritePng((fs::path(out_dir) / "contact_sheet.png").string(), sheet->image()));
+    SILMOCAP_RETURN_IF_ERROR(
+        WritePng((fs::path(out_dir) / "contact_sheet.png").string(), sheet->image()));
   }
   return Status::Ok();
 }

@@ -41,7 +41,7 @@ struct Frame2d {
   Pose2d pose;                // valid when status == "ok"
   BoundingBox box;
   int silhouette_area_px = 0;
-  double time_ms = 0.0;       // background + silhouette + fit time for this frame
+  double time_ms = 0.0;  // background + silhouette + fit time for this frame
 };
 
 using ProgressCallback = std::function<void(int frames_done)>;
@@ -56,14 +56,16 @@ using FrameObserver =
 // A frame without a performer gets status "no_performer"; the run goes on. With `inputs`
 // (may be null), the orientation in effect at a frame (UserInputs::OrientationAt) is applied to
 // its fit (ApplyOrientationPrior, Fit2dOptions::orientation_prior).
-StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source, const SolverOptions& options,
+StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source,
+                                               const SolverOptions& options,
                                                const ProgressCallback& progress = {},
                                                const FrameObserver& observer = {},
                                                const UserInputs* inputs = nullptr);
 
 // Key frames of a solved 2D sequence (indices into `frames`, sorted, unique; never a
 // "no_performer" frame).
-std::vector<int> SelectKeyframes(const std::vector<Frame2d>& frames, const KeyframeOptions& options);
+std::vector<int> SelectKeyframes(const std::vector<Frame2d>& frames,
+                                 const KeyframeOptions& options);
 
 // Lifts the key frames with the user's inputs and interpolates the frames between them. Frames
 // before the first / after the last key frame hold the nearest key pose. Returns one SolvedFrame
@@ -83,8 +85,12 @@ double VideoFrameRate(const std::string& path);
 
 // Writes poses.jsonl, motion.bvh, overlays/NNNNNN.png and contact_sheet.png into `out_dir`
 // (created). Overlays re-read `source` from the start, streaming. Files are written atomically.
-Status WriteSolveOutputs(FrameSource& source, const std::vector<Frame2d>& frames,
-                         const std::vector<SolvedFrame>& solved, const SolverOptions& options,
-                         double fps, const std::string& out_dir, bool write_overlays = true);
+Status WriteSolveOutputs(FrameSource& source,
+                         const std::vector<Frame2d>& frames,
+                         const std::vector<SolvedFrame>& solved,
+                         const SolverOptions& options,
+                         double fps,
+                         const std::string& out_dir,
+                         bool write_overlays = true);
 
 }  // namespace silmocap

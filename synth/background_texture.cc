@@ -11,8 +11,8 @@ namespace silmocap {
 ImageRgb8 ResizeToCover(const ImageRgb8& src, int width, int height) {
   ImageRgb8 out(width, height);
   if (src.empty()) return out;
-  const double scale = std::max(static_cast<double>(width) / src.width,
-                                static_cast<double>(height) / src.height);
+  const double scale =
+      std::max(static_cast<double>(width) / src.width, static_cast<double>(height) / src.height);
   // Source coordinate of output pixel centre (x + 0.5) after the centre crop.
   const double off_x = 0.5 * (src.width - width / scale);
   const double off_y = 0.5 * (src.height - height / scale);
@@ -43,8 +43,8 @@ double ValueNoise(double x, double y, uint64_t seed, uint64_t octave) {
   const double fx = std::floor(x), fy = std::floor(y);
   const auto ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy);
   auto lattice = [&](int64_t i, int64_t j) {
-    return UniformFromHash(HashCounters(seed, octave, static_cast<uint64_t>(i) * 0x1F1F1F1Full,
-                                        static_cast<uint64_t>(j)));
+    return UniformFromHash(HashCounters(
+        seed, octave, static_cast<uint64_t>(i) * 0x1F1F1F1Full, static_cast<uint64_t>(j)));
   };
   double tx = x - fx, ty = y - fy;
   tx = tx * tx * (3 - 2 * tx);
@@ -76,8 +76,7 @@ ImageRgb8 ProceduralBackground(int width, int height, uint64_t seed) {
   return out;
 }
 
-StatusOr<ImageRgb8> MakeBackground(const std::string& spec, int width, int height,
-                                   uint64_t seed) {
+StatusOr<ImageRgb8> MakeBackground(const std::string& spec, int width, int height, uint64_t seed) {
   if (width < 1 || height < 1) {
     return InvalidArgument("background size {}x{}: must be positive", width, height);
   }

@@ -46,8 +46,9 @@ StatusOr<CameraRig> MakeCameraRig(const std::vector<SkeletonPose>& world_poses,
   glm::dvec3 f0 = glm::cross(world_poses.front().torso_left, up);
   f0.y = 0.0;
   if (glm::length(f0) < 1e-6) {
-    return InvalidArgument("camera rig: the first frame's torso_left is vertical; no facing "
-                           "direction to place the camera by");
+    return InvalidArgument(
+        "camera rig: the first frame's torso_left is vertical; no facing "
+        "direction to place the camera by");
   }
   f0 = glm::normalize(f0);
 
@@ -56,12 +57,12 @@ StatusOr<CameraRig> MakeCameraRig(const std::vector<SkeletonPose>& world_poses,
   for (const SkeletonPose& p : world_poses) {
     centre += p.pelvis;
     const auto j = ForwardKinematics(p, body);
-    lowest_ankle = std::min({lowest_ankle, j[Index(Joint::kLeftAnkle)].y,
-                             j[Index(Joint::kRightAnkle)].y});
+    lowest_ankle =
+        std::min({lowest_ankle, j[Index(Joint::kLeftAnkle)].y, j[Index(Joint::kRightAnkle)].y});
   }
   centre /= static_cast<double>(world_poses.size());
-  const double lower_leg_radius = 0.5 * std::max(body.diameter(Segment::kLeftLowerLeg),
-                                                 body.diameter(Segment::kRightLowerLeg));
+  const double lower_leg_radius =
+      0.5 * std::max(body.diameter(Segment::kLeftLowerLeg), body.diameter(Segment::kRightLowerLeg));
 
   CameraRig rig;
   rig.facing_world = f0;
@@ -69,12 +70,11 @@ StatusOr<CameraRig> MakeCameraRig(const std::vector<SkeletonPose>& world_poses,
 
   // Ry(azimuth) f0, Ry counter-clockwise about +y seen from above (right-handed about +y).
   const double az = options.azimuth_deg * M_PI / 180.0;
-  const glm::dvec3 offset(std::cos(az) * f0.x + std::sin(az) * f0.z, 0.0,
-                          -std::sin(az) * f0.x + std::cos(az) * f0.z);
+  const glm::dvec3 offset(
+      std::cos(az) * f0.x + std::sin(az) * f0.z, 0.0, -std::sin(az) * f0.x + std::cos(az) * f0.z);
   glm::dvec3 position = centre + options.distance_m * offset;
-  position.y = options.type == CameraType::kPerspective
-                   ? rig.ground_y_world_m + options.height_m
-                   : centre.y;
+  position.y =
+      options.type == CameraType::kPerspective ? rig.ground_y_world_m + options.height_m : centre.y;
   rig.position_world = position;
 
   // Horizontal camera looking at the clip centre: z_cam points back toward the camera.
@@ -110,7 +110,8 @@ StatusOr<CameraRig> MakeCameraRig(const std::vector<SkeletonPose>& world_poses,
           return InvalidArgument(
               "camera.distance_m = {}: the performer comes within {:.2f} m of the perspective "
               "camera (or behind it); increase the distance",
-              options.distance_m, -jc.z);
+              options.distance_m,
+              -jc.z);
         }
         x /= -jc.z;  // normalised image coordinates
         y /= -jc.z;
@@ -124,10 +125,10 @@ StatusOr<CameraRig> MakeCameraRig(const std::vector<SkeletonPose>& world_poses,
   }
   // Do not let the ground contact fall outside the frame: include the ground line under the
   // clip's mean pelvis.
-  const glm::dvec3 ground_c = cam.CameraFromWorld(glm::dvec3(centre.x, rig.ground_y_world_m,
-                                                             centre.z));
-  const double ground_y = cam.type == CameraType::kPerspective ? ground_c.y / -ground_c.z
-                                                                : ground_c.y;
+  const glm::dvec3 ground_c =
+      cam.CameraFromWorld(glm::dvec3(centre.x, rig.ground_y_world_m, centre.z));
+  const double ground_y =
+      cam.type == CameraType::kPerspective ? ground_c.y / -ground_c.z : ground_c.y;
   ymin = std::min(ymin, ground_y);
   rig.backdrop_z_camera_m = zmin - margin - 0.5;
 

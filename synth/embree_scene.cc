@@ -174,12 +174,16 @@ void BoundsCallback(const RTCBoundsFunctionArguments* args) {
 
 // Lane i of an N-wide ray against primitive `prim`: the analytic intersection within the lane's
 // [tnear, tfar] (shared by the intersect and occluded callbacks).
-bool LaneHit(const CylinderShape& shape, RTCRayN* ray, unsigned n, unsigned i, double* t,
+bool LaneHit(const CylinderShape& shape,
+             RTCRayN* ray,
+             unsigned n,
+             unsigned i,
+             double* t,
              glm::dvec3* normal) {
   const glm::dvec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
   const glm::dvec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-  return IntersectCylinder(shape, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i), t,
-                           normal);
+  return IntersectCylinder(
+      shape, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i), t, normal);
 }
 
 // Called with N = 1 (rtcIntersect1 / rtcOccluded1) or N = 8 (rtcIntersect8 packets); each valid
@@ -243,7 +247,10 @@ Status EmbreeScene::Build(const std::array<CylinderShape, kNumSegments>& shapes)
         !std::isfinite(c.base.x + c.base.y + c.base.z)) {
       return InvalidArgument(
           "scene segment {}: length {} m, radii {} m / {} m: must be finite and > 0",
-          SegmentName(SegmentAt(i)), c.length_m, c.u_radius_m, c.v_radius_m);
+          SegmentName(SegmentAt(i)),
+          c.length_m,
+          c.u_radius_m,
+          c.v_radius_m);
     }
   }
   impl_->shapes = shapes;
@@ -267,7 +274,8 @@ Status EmbreeScene::Build(const std::array<CylinderShape, kNumSegments>& shapes)
   return impl_->TakeError("scene build");
 }
 
-SceneHit EmbreeScene::Intersect(const glm::dvec3& origin, const glm::dvec3& direction,
+SceneHit EmbreeScene::Intersect(const glm::dvec3& origin,
+                                const glm::dvec3& direction,
                                 double t_max) const {
   SceneHit out;
   if (!impl_->scene) return out;
@@ -297,7 +305,9 @@ SceneHit EmbreeScene::Intersect(const glm::dvec3& origin, const glm::dvec3& dire
   return out;
 }
 
-void EmbreeScene::Intersect8(const glm::dvec3* origins, const glm::dvec3* directions, int count,
+void EmbreeScene::Intersect8(const glm::dvec3* origins,
+                             const glm::dvec3* directions,
+                             int count,
                              SceneHit* hits) const {
   for (int i = 0; i < count; ++i) hits[i] = SceneHit();
   if (!impl_->scene || count <= 0) return;
@@ -333,7 +343,9 @@ void EmbreeScene::Intersect8(const glm::dvec3* origins, const glm::dvec3* direct
   }
 }
 
-bool EmbreeScene::Occluded(const glm::dvec3& origin, const glm::dvec3& direction, double t_min,
+bool EmbreeScene::Occluded(const glm::dvec3& origin,
+                           const glm::dvec3& direction,
+                           double t_min,
                            double t_max) const {
   if (!impl_->scene) return false;
   RTCIntersectContext context;

@@ -24,17 +24,44 @@ JointMap MakeMap(std::string name, std::array<std::string, kNumJoints> source) {
 JointMap CmuMap() {
   // CMU's lowerneck sits at the base of the neck below the clavicles; Neck is at shoulder height,
   // which is where the model's neck joint (the shoulders' level, core/pose.h) belongs.
-  return MakeMap("cmu", {"Head/end", "Neck", "LeftShoulder", "RightShoulder", "LeftElbow",
-                         "RightElbow", "LeftWrist", "RightWrist", "LeftHip", "RightHip", "LeftKnee",
-                         "RightKnee", "LeftAnkle", "RightAnkle", ""});
+  return MakeMap("cmu",
+                 {"Head/end",
+                  "Neck",
+                  "LeftShoulder",
+                  "RightShoulder",
+                  "LeftElbow",
+                  "RightElbow",
+                  "LeftWrist",
+                  "RightWrist",
+                  "LeftHip",
+                  "RightHip",
+                  "LeftKnee",
+                  "RightKnee",
+                  "LeftAnkle",
+                  "RightAnkle",
+                  ""});
 }
 
 JointMap SecondLifeMap() {
   // The Second Life skeleton's head joint has only the eyes below it (no End Site on the head),
   // so the head segment runs neck -> head joint: the direction of the upper neck, which the rigid
   // head follows.
-  return MakeMap("secondlife", {"head", "neck", "lShldr", "rShldr", "lForeArm", "rForeArm", "lHand",
-                                "rHand", "lThigh", "rThigh", "lShin", "rShin", "lFoot", "rFoot", ""});
+  return MakeMap("secondlife",
+                 {"head",
+                  "neck",
+                  "lShldr",
+                  "rShldr",
+                  "lForeArm",
+                  "rForeArm",
+                  "lHand",
+                  "rHand",
+                  "lThigh",
+                  "rThigh",
+                  "lShin",
+                  "rShin",
+                  "lFoot",
+                  "rFoot",
+                  ""});
 }
 
 std::string JointNameList() {
@@ -62,25 +89,33 @@ StatusOr<JointMap> ParseJointMap(const std::string& text, const std::string& fil
     return DataLoss("{}:{}: YAML syntax error: {}", filename, e.mark.line + 1, e.msg);
   }
   if (!root.IsMap()) {
-    return DataLoss("{}:{}: expected a mapping 'model_joint: source_joint', found {}", filename,
-                    root.Mark().line + 1, root.IsNull() ? "an empty document" : "no mapping");
+    return DataLoss("{}:{}: expected a mapping 'model_joint: source_joint', found {}",
+                    filename,
+                    root.Mark().line + 1,
+                    root.IsNull() ? "an empty document" : "no mapping");
   }
   JointMap map;
   map.name = filename;
   std::array<bool, kNumJoints> seen{};
   for (const auto& kv : root) {
     const int line = kv.first.Mark().line + 1;
-    if (!kv.first.IsScalar()) return DataLoss("{}:{}: expected a model joint name as key", filename, line);
+    if (!kv.first.IsScalar())
+      return DataLoss("{}:{}: expected a model joint name as key", filename, line);
     const std::string key = kv.first.Scalar();
     const std::optional<Joint> joint = JointFromName(key);
     if (!joint) {
-      return DataLoss("{}:{}: unknown model joint '{}' (expected one of {})", filename, line, key,
+      return DataLoss("{}:{}: unknown model joint '{}' (expected one of {})",
+                      filename,
+                      line,
+                      key,
                       JointNameList());
     }
     if (seen[Index(*joint)]) return DataLoss("{}:{}: '{}' mapped twice", filename, line, key);
     if (!kv.second.IsScalar() || kv.second.Scalar().empty()) {
-      return DataLoss("{}:{}: {}: expected a source joint name", filename,
-                      kv.second.Mark().line >= 0 ? kv.second.Mark().line + 1 : line, key);
+      return DataLoss("{}:{}: {}: expected a source joint name",
+                      filename,
+                      kv.second.Mark().line >= 0 ? kv.second.Mark().line + 1 : line,
+                      key);
     }
     seen[Index(*joint)] = true;
     map.source[Index(*joint)] = kv.second.Scalar();
@@ -88,7 +123,8 @@ StatusOr<JointMap> ParseJointMap(const std::string& text, const std::string& fil
   }
   for (int i = 0; i < kNumClickedJoints; ++i) {
     if (!seen[i]) {
-      return DataLoss("{}: missing key '{}' (every joint but pelvis must be mapped)", filename,
+      return DataLoss("{}: missing key '{}' (every joint but pelvis must be mapped)",
+                      filename,
                       JointName(JointAt(i)));
     }
   }
@@ -97,13 +133,16 @@ StatusOr<JointMap> ParseJointMap(const std::string& text, const std::string& fil
 
 StatusOr<JointMap> LoadJointMapFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return NotFound("joint map '{}': cannot open file (built-in maps: auto, cmu, secondlife)", path);
+  if (!in)
+    return NotFound("joint map '{}': cannot open file (built-in maps: auto, cmu, secondlife)",
+                    path);
   std::ostringstream ss;
   ss << in.rdbuf();
   return ParseJointMap(ss.str(), path);
 }
 
-StatusOr<ResolvedJointMap> ResolveJointMap(const JointMap& map, const BvhClip& clip,
+StatusOr<ResolvedJointMap> ResolveJointMap(const JointMap& map,
+                                           const BvhClip& clip,
                                            const std::string& clip_name) {
   ResolvedJointMap r;
   for (int i = 0; i < kNumJoints; ++i) {
@@ -113,19 +152,26 @@ StatusOr<ResolvedJointMap> ResolveJointMap(const JointMap& map, const BvhClip& c
       if (JointAt(i) == Joint::kPelvis) continue;
       return Internal("joint map '{}' has no entry for {}", map.name, JointName(JointAt(i)));
     }
-    const bool end = name.size() > kEndSuffix.size() &&
-                     name.compare(name.size() - kEndSuffix.size(), kEndSuffix.size(), kEndSuffix) == 0;
+    const bool end =
+        name.size() > kEndSuffix.size() &&
+        name.compare(name.size() - kEndSuffix.size(), kEndSuffix.size(), kEndSuffix) == 0;
     if (end) name.resize(name.size() - kEndSuffix.size());
-    const std::string where =
-        map.line[i] > 0 ? fmt::format("{}:{}", map.name, map.line[i]) : fmt::format("joint map '{}'", map.name);
+    const std::string where = map.line[i] > 0 ? fmt::format("{}:{}", map.name, map.line[i])
+                                              : fmt::format("joint map '{}'", map.name);
     const std::optional<int> j = clip.FindJoint(name);
     if (!j) {
-      return NotFound("{}: {}: source joint '{}' not found in {}", where, JointName(JointAt(i)), name,
+      return NotFound("{}: {}: source joint '{}' not found in {}",
+                      where,
+                      JointName(JointAt(i)),
+                      name,
                       clip_name);
     }
     if (end && !clip.joints[*j].has_end_site) {
-      return NotFound("{}: {}: source joint '{}' has no End Site in {}", where, JointName(JointAt(i)),
-                      name, clip_name);
+      return NotFound("{}: {}: source joint '{}' has no End Site in {}",
+                      where,
+                      JointName(JointAt(i)),
+                      name,
+                      clip_name);
     }
     r.joint[i] = *j;
     r.end_site[i] = end;
@@ -133,17 +179,21 @@ StatusOr<ResolvedJointMap> ResolveJointMap(const JointMap& map, const BvhClip& c
   return r;
 }
 
-StatusOr<JointMap> SelectJointMap(const std::string& spec, const BvhClip& clip,
+StatusOr<JointMap> SelectJointMap(const std::string& spec,
+                                  const BvhClip& clip,
                                   const std::string& clip_name) {
   if (spec == "auto") {
     for (const JointMap& m : {CmuMap(), SecondLifeMap()}) {
       if (ResolveJointMap(m, clip, clip_name).ok()) return m;
     }
-    return NotFound("{}: joint map 'auto': the skeleton matches neither the cmu nor the secondlife "
-                    "joint names; give a mapping file (see synth/joint_map.h)", clip_name);
+    return NotFound(
+        "{}: joint map 'auto': the skeleton matches neither the cmu nor the secondlife "
+        "joint names; give a mapping file (see synth/joint_map.h)",
+        clip_name);
   }
   if (spec == "cmu" || spec == "secondlife") return BuiltinJointMap(spec);
-  if (spec.empty()) return InvalidArgument("joint map '': expected auto, cmu, secondlife or a file");
+  if (spec.empty())
+    return InvalidArgument("joint map '': expected auto, cmu, secondlife or a file");
   return LoadJointMapFile(spec);
 }
 
@@ -163,7 +213,8 @@ std::array<glm::dvec3, kNumJoints> MappedJointPositions(const BvhGlobalPose& pos
 double SourceTorsoAndLegLength(const BvhClip& clip, const ResolvedJointMap& map) {
   const auto p = MappedJointPositions(BvhForwardKinematics(clip, BvhRestPose(clip)), map);
   auto d = [&](Joint a, Joint b) { return glm::length(p[Index(a)] - p[Index(b)]); };
-  const double left_leg = d(Joint::kLeftHip, Joint::kLeftKnee) + d(Joint::kLeftKnee, Joint::kLeftAnkle);
+  const double left_leg =
+      d(Joint::kLeftHip, Joint::kLeftKnee) + d(Joint::kLeftKnee, Joint::kLeftAnkle);
   const double right_leg =
       d(Joint::kRightHip, Joint::kRightKnee) + d(Joint::kRightKnee, Joint::kRightAnkle);
   return d(Joint::kPelvis, Joint::kNeck) + 0.5 * (left_leg + right_leg);
@@ -178,8 +229,11 @@ StatusOr<SkeletonPose> RetargetJoints(const std::array<glm::dvec3, kNumJoints>& 
     const glm::dvec3 d = p[Index(DistalJoint(seg))] - p[Index(ProximalJoint(seg))];
     const double len = glm::length(d);
     if (!(len > 1e-9) || !std::isfinite(len)) {
-      return DataLoss("{}: segment {}: source joints for {} and {} coincide", where, SegmentName(seg),
-                      JointName(ProximalJoint(seg)), JointName(DistalJoint(seg)));
+      return DataLoss("{}: segment {}: source joints for {} and {} coincide",
+                      where,
+                      SegmentName(seg),
+                      JointName(ProximalJoint(seg)),
+                      JointName(DistalJoint(seg)));
     }
     pose.direction[s] = d / len;
   }

@@ -43,23 +43,25 @@ StatusOr<JointMap> ParseJointMap(const std::string& text, const std::string& fil
 StatusOr<JointMap> LoadJointMapFile(const std::string& path);
 // "auto" -> the first built-in map whose joints all exist in `clip` (kNotFound if none);
 // "cmu" / "secondlife" -> that map; anything else -> a mapping file path.
-StatusOr<JointMap> SelectJointMap(const std::string& spec, const BvhClip& clip,
+StatusOr<JointMap> SelectJointMap(const std::string& spec,
+                                  const BvhClip& clip,
                                   const std::string& clip_name);
 
 // A map bound to one clip: joint indices in the clip.
 struct ResolvedJointMap {
-  std::array<int, kNumJoints> joint{};        // -1 for a pelvis given by the hips' midpoint
-  std::array<bool, kNumJoints> end_site{};    // use the joint's End Site rather than the joint
+  std::array<int, kNumJoints> joint{};      // -1 for a pelvis given by the hips' midpoint
+  std::array<bool, kNumJoints> end_site{};  // use the joint's End Site rather than the joint
 };
 // Errors (kNotFound) name the map (and its file:line) and the missing source joint.
-StatusOr<ResolvedJointMap> ResolveJointMap(const JointMap& map, const BvhClip& clip,
+StatusOr<ResolvedJointMap> ResolveJointMap(const JointMap& map,
+                                           const BvhClip& clip,
                                            const std::string& clip_name);
 
 // World positions (source units) of the 15 model joints in one BVH pose.
 std::array<glm::dvec3, kNumJoints> MappedJointPositions(const BvhGlobalPose& pose,
                                                         const ResolvedJointMap& map);
-// Torso + leg length of the source skeleton in its rest pose (source units): pelvis -> neck plus the
-// mean of the two legs (hip -> knee -> ankle), between mapped joints. The head is left out
+// Torso + leg length of the source skeleton in its rest pose (source units): pelvis -> neck plus
+// the mean of the two legs (hip -> knee -> ankle), between mapped joints. The head is left out
 // because not every skeleton has a head-top point (the Second Life skeleton's head segment ends
 // at the head joint, a fraction of a real head), so "model height / source standing height"
 // is taken as (model torso + leg) / (source torso + leg).

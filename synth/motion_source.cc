@@ -18,7 +18,8 @@ constexpr double kMaxFps = 1000.0;
 Status MotionOptions::Validate() const {
   if (path.empty()) return InvalidArgument("motion.path = '': must name a BVH file");
   if (joint_map.empty()) {
-    return InvalidArgument("motion.joint_map = '': must be auto, cmu, secondlife or a mapping file");
+    return InvalidArgument(
+        "motion.joint_map = '': must be auto, cmu, secondlife or a mapping file");
   }
   if (!std::isfinite(fps) || fps < 0.0) {
     return InvalidArgument("motion.fps = {}: must be > 0 (0 keeps the clip's own rate)", fps);
@@ -27,8 +28,8 @@ Status MotionOptions::Validate() const {
   if (fps > kMaxFps) return InvalidArgument("motion.fps = {}: must be <= {}", fps, kMaxFps);
   if (start < 0) return InvalidArgument("motion.start = {}: must be >= 0", start);
   if (end != -1 && end <= start) {
-    return InvalidArgument("motion.end = {}: must be > start ({}) or -1 for the end of the clip", end,
-                           start);
+    return InvalidArgument(
+        "motion.end = {}: must be > start ({}) or -1 for the end of the clip", end, start);
   }
   if (step <= 0) return InvalidArgument("motion.step = {}: must be >= 1", step);
   return Status::Ok();
@@ -37,7 +38,8 @@ Status MotionOptions::Validate() const {
 Status ParseFrameRange(const std::string& text, int* start, int* end, int* step) {
   const size_t c1 = text.find(':');
   if (c1 == std::string::npos) {
-    return InvalidArgument("frames '{}': expected START:END[:STEP] (END exclusive, may be empty)", text);
+    return InvalidArgument("frames '{}': expected START:END[:STEP] (END exclusive, may be empty)",
+                           text);
   }
   const size_t c2 = text.find(':', c1 + 1);
   const std::string_view s(text);
@@ -45,15 +47,18 @@ Status ParseFrameRange(const std::string& text, int* start, int* end, int* step)
   const std::string_view end_text =
       s.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1);
   int a = 0, b = -1, k = 1;
-  if (!ParseInteger(start_text, &a)) return InvalidArgument("frames '{}': START must be an integer", text);
+  if (!ParseInteger(start_text, &a))
+    return InvalidArgument("frames '{}': START must be an integer", text);
   if (a < 0) return InvalidArgument("frames '{}': START must be >= 0", text);
   if (!end_text.empty()) {
-    if (!ParseInteger(end_text, &b)) return InvalidArgument("frames '{}': END must be an integer", text);
+    if (!ParseInteger(end_text, &b))
+      return InvalidArgument("frames '{}': END must be an integer", text);
     if (b <= a) return InvalidArgument("frames '{}': END must be > START (END is exclusive)", text);
   }
   if (c2 != std::string::npos) {
     const std::string_view step_text = s.substr(c2 + 1);
-    if (!ParseInteger(step_text, &k)) return InvalidArgument("frames '{}': STEP must be an integer", text);
+    if (!ParseInteger(step_text, &k))
+      return InvalidArgument("frames '{}': STEP must be an integer", text);
     if (k < 1) return InvalidArgument("frames '{}': STEP must be >= 1", text);
   }
   *start = a;
@@ -76,11 +81,13 @@ StatusOr<MotionClip> LoadMotionClip(const MotionOptions& options, const BodyDime
   const double source_size = SourceTorsoAndLegLength(clip, resolved);
   if (!(source_size > 0.0) || !std::isfinite(source_size)) {
     return DataLoss("{}: the mapped joints give a torso + leg length of {} in the rest pose",
-                    options.path, source_size);
+                    options.path,
+                    source_size);
   }
-  const double model_size = body.length(Segment::kTorso) +
-                            0.5 * (body.length(Segment::kLeftUpperLeg) + body.length(Segment::kLeftLowerLeg) +
-                                   body.length(Segment::kRightUpperLeg) + body.length(Segment::kRightLowerLeg));
+  const double model_size =
+      body.length(Segment::kTorso) +
+      0.5 * (body.length(Segment::kLeftUpperLeg) + body.length(Segment::kLeftLowerLeg) +
+             body.length(Segment::kRightUpperLeg) + body.length(Segment::kRightLowerLeg));
   const double scale = model_size / source_size;
 
   // Frame times at the output rate: k / fps from 0 while inside the clip (last source frame at
@@ -88,14 +95,17 @@ StatusOr<MotionClip> LoadMotionClip(const MotionOptions& options, const BodyDime
   const double source_fps = 1.0 / clip.frame_time_s;
   const double rate = options.fps > 0.0 ? options.fps : source_fps;
   const double duration_s = (clip.num_frames - 1) * clip.frame_time_s;
-  const long total = options.fps > 0.0
-                         ? static_cast<long>(std::floor(duration_s * rate + 1e-6)) + 1
-                         : static_cast<long>(clip.num_frames);
+  const long total = options.fps > 0.0 ? static_cast<long>(std::floor(duration_s * rate + 1e-6)) + 1
+                                       : static_cast<long>(clip.num_frames);
   const long end = options.end < 0 ? total : options.end;
   if (options.start >= total || end > total) {
-    return OutOfRange("{}: frames {}:{}:{} outside the clip's {} frames at {} fps", options.path,
-                      options.start, options.end < 0 ? std::string() : std::to_string(options.end),
-                      options.step, total, rate);
+    return OutOfRange("{}: frames {}:{}:{} outside the clip's {} frames at {} fps",
+                      options.path,
+                      options.start,
+                      options.end < 0 ? std::string() : std::to_string(options.end),
+                      options.step,
+                      total,
+                      rate);
   }
 
   MotionClip out;

@@ -18,7 +18,7 @@ namespace silmocap {
 // hip/lThigh/lShin/...); "auto" picks one by the joint names found in the file; any other value
 // is a path to a mapping file (format documented in synth/joint_map.h).
 struct MotionOptions {
-  std::string path;              // BVH file
+  std::string path;  // BVH file
   std::string joint_map = "auto";
   // Resample the clip to this rate first (frames per second, in (0, 1000]); 0 keeps the clip's
   // own rate. Callers that take --fps from a user should reject an explicit 0 themselves.
@@ -41,11 +41,11 @@ struct MotionClip {
   // pelvis joint) scaled by model / source torso + leg length, which converts any source unit to
   // metres and makes the stride match the model's legs.
   std::vector<SkeletonPose> poses;
-  double fps = 0.0;                 // rate of `poses` (after resampling and step)
+  double fps = 0.0;                   // rate of `poses` (after resampling and step)
   std::vector<double> source_time_s;  // time in the source clip of each pose
   std::string source_path;
-  std::string joint_map_used;       // "cmu", "secondlife" or the mapping file
-  int source_frames = 0;            // frames in the source clip
+  std::string joint_map_used;  // "cmu", "secondlife" or the mapping file
+  int source_frames = 0;       // frames in the source clip
   double source_fps = 0.0;
 };
 

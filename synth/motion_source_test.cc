@@ -49,21 +49,22 @@ TEST(LoadMotionClip, CmuWalkAt25FpsKeepsSegmentLengthsAndAlternatesLegs) {
   for (const SkeletonPose& pose : clip->poses) {
     // The performer faces where they walk (left x up = front, core/pose.h): a left/right mix-up
     // in the map or the torso_left construction would make this negative.
-    mean_facing += glm::dot(glm::cross(pose.torso_left, pose.direction[Index(Segment::kTorso)]), walk) /
-                   static_cast<double>(clip->poses.size());
+    mean_facing +=
+        glm::dot(glm::cross(pose.torso_left, pose.direction[Index(Segment::kTorso)]), walk) /
+        static_cast<double>(clip->poses.size());
     const auto j = ForwardKinematics(pose, body);
     for (int s = 0; s < kNumSegments; ++s) {
       const Segment seg = SegmentAt(s);
       ASSERT_NEAR(glm::length(j[Index(DistalJoint(seg))] - j[Index(ProximalJoint(seg))]),
-                  body.length(seg), 1e-9);
+                  body.length(seg),
+                  1e-9);
     }
     // torso_left is a unit vector across the torso.
     EXPECT_NEAR(glm::length(pose.torso_left), 1.0, 1e-9);
     EXPECT_NEAR(glm::dot(pose.torso_left, pose.direction[Index(Segment::kTorso)]), 0.0, 1e-9);
     // The body is upright while walking.
     EXPECT_GT(pose.direction[Index(Segment::kTorso)].y, 0.8);
-    const double ahead =
-        glm::dot(j[Index(Joint::kLeftAnkle)] - j[Index(Joint::kRightAnkle)], walk);
+    const double ahead = glm::dot(j[Index(Joint::kLeftAnkle)] - j[Index(Joint::kRightAnkle)], walk);
     if (std::abs(ahead) < 0.1) continue;  // feet side by side: no order
     const int sign = ahead > 0 ? 1 : -1;
     if (last_sign != 0 && sign != last_sign) ++swaps;
@@ -76,7 +77,8 @@ TEST(LoadMotionClip, CmuWalkAt25FpsKeepsSegmentLengthsAndAlternatesLegs) {
   const double pelvis_above_ankles =
       j0[Index(Joint::kPelvis)].y -
       std::min(j0[Index(Joint::kLeftAnkle)].y, j0[Index(Joint::kRightAnkle)].y);
-  EXPECT_GT(pelvis_above_ankles, 0.8 * (body.length(Segment::kLeftUpperLeg) + body.length(Segment::kLeftLowerLeg)));
+  EXPECT_GT(pelvis_above_ankles,
+            0.8 * (body.length(Segment::kLeftUpperLeg) + body.length(Segment::kLeftLowerLeg)));
 }
 
 TEST(LoadMotionClip, ResamplingGivesExpectedFrameCountAndTimes) {
@@ -162,7 +164,8 @@ TEST(LoadMotionClip, SalsaLoadsWithSecondLifeMap) {
     const auto j = ForwardKinematics(p, body);
     // Legs under the body (the dancer dips deeply around 7 s, so only the order is checked
     // here; the standing height at the start is checked below).
-    const double lower_ankle = std::min(j[Index(Joint::kLeftAnkle)].y, j[Index(Joint::kRightAnkle)].y);
+    const double lower_ankle =
+        std::min(j[Index(Joint::kLeftAnkle)].y, j[Index(Joint::kRightAnkle)].y);
     EXPECT_GT(j[Index(Joint::kPelvis)].y, lower_ankle) << f;
     EXPECT_GT(j[Index(Joint::kHeadTop)].y, j[Index(Joint::kNeck)].y) << f;
   }

@@ -4,11 +4,10 @@
 // Embree (the honest Mrays/s figure of the ray caster itself).
 // Counters: ms_per_frame, primary Mrays/s actually cast (Mrays_per_s), and pixels per second as
 // if every pixel had cast a ray (all_pixel_Mrays_per_s).
-#include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <vector>
 
+#include <benchmark/benchmark.h>
 #include <glm/geometric.hpp>
 
 #include "synth/background_texture.h"
@@ -80,9 +79,8 @@ void RunRender(benchmark::State& state, bool cull) {
   }
   const double pixels = static_cast<double>(co.width_px) * co.height_px;
   state.SetItemsProcessed(state.iterations());
-  state.counters["ms_per_frame"] =
-      benchmark::Counter(1e-3 * state.iterations(),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ms_per_frame"] = benchmark::Counter(
+      1e-3 * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["Mrays_per_s"] = benchmark::Counter(1e-6 * rays, benchmark::Counter::kIsRate);
   state.counters["all_pixel_Mrays_per_s"] =
       benchmark::Counter(1e-6 * pixels * state.iterations(), benchmark::Counter::kIsRate);
@@ -93,9 +91,15 @@ void RunRender(benchmark::State& state, bool cull) {
 void BM_RenderFrame(benchmark::State& state) { RunRender(state, true); }
 void BM_RenderFrameAllPixels(benchmark::State& state) { RunRender(state, false); }
 
-BENCHMARK(BM_RenderFrame)->Args({640, 480, 1})->Args({640, 480, 2})->UseRealTime()
+BENCHMARK(BM_RenderFrame)
+    ->Args({640, 480, 1})
+    ->Args({640, 480, 2})
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RenderFrameAllPixels)->Args({640, 480, 1})->Args({640, 480, 2})->UseRealTime()
+BENCHMARK(BM_RenderFrameAllPixels)
+    ->Args({640, 480, 1})
+    ->Args({640, 480, 2})
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
 // BM_PrimaryRays/640/480: the ray caster alone on one thread: every pixel's primary ray through
@@ -118,7 +122,9 @@ void BM_PrimaryRays(benchmark::State& state) {
     return;
   }
   const Camera& camera = rig->camera;
-  if (!(*scene)->Build(BodyCylinders(CameraFromWorldPose(clip[clip.size() / 2], camera), body)).ok()) {
+  if (!(*scene)
+           ->Build(BodyCylinders(CameraFromWorldPose(clip[clip.size() / 2], camera), body))
+           .ok()) {
     state.SkipWithError("scene build failed");
     return;
   }
@@ -139,9 +145,14 @@ void BM_PrimaryRays(benchmark::State& state) {
   }
   benchmark::DoNotOptimize(hit_count);
   state.counters["Mrays_per_s"] = benchmark::Counter(1e-6 * rays, benchmark::Counter::kIsRate);
-  state.counters["hit_fraction"] = static_cast<double>(hit_count) / static_cast<double>(std::max<int64_t>(rays, 1));
+  state.counters["hit_fraction"] =
+      static_cast<double>(hit_count) / static_cast<double>(std::max<int64_t>(rays, 1));
 }
-BENCHMARK(BM_PrimaryRays)->Args({640, 480, 0})->Args({640, 480, 1})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrimaryRays)
+    ->Args({640, 480, 0})
+    ->Args({640, 480, 1})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace silmocap

@@ -1,7 +1,5 @@
 // RenderClip and RenderOptions: everything of synth/render_sequence.h except the BVH step, so
 // it can be used and tested with hand-built clips (render_sequence.cc adds LoadMotionClip).
-#include "synth/render_sequence.h"
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +12,7 @@
 #include "synth/background_texture.h"
 #include "synth/camera_rig.h"
 #include "synth/render_frame.h"
+#include "synth/render_sequence.h"
 
 namespace silmocap {
 
@@ -48,8 +47,11 @@ std::string FrameName(int i) { return fmt::format("{:06d}.png", i); }
 
 nlohmann::json Vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-nlohmann::json SequenceJson(const RenderOptions& o, const CameraRig& rig,
-                            const BodyDimensions& body, const MotionClip& clip, int frames) {
+nlohmann::json SequenceJson(const RenderOptions& o,
+                            const CameraRig& rig,
+                            const BodyDimensions& body,
+                            const MotionClip& clip,
+                            int frames) {
   using nlohmann::json;
   const Camera& c = rig.camera;
   json cam = {
@@ -69,7 +71,8 @@ nlohmann::json SequenceJson(const RenderOptions& o, const CameraRig& rig,
   }
   json rot = json::array();
   for (int r = 0; r < 3; ++r) {
-    rot.push_back({c.camera_from_world_rotation[0][r], c.camera_from_world_rotation[1][r],
+    rot.push_back({c.camera_from_world_rotation[0][r],
+                   c.camera_from_world_rotation[1][r],
                    c.camera_from_world_rotation[2][r]});
   }
   cam["camera_from_world"] = {{"rotation", rot},
@@ -91,41 +94,44 @@ nlohmann::json SequenceJson(const RenderOptions& o, const CameraRig& rig,
     times.push_back(t);
     numbers.push_back(static_cast<int64_t>(std::llround(t * clip.source_fps)));
   }
-  json render = {{"background", o.background.empty() ? std::string("procedural") : o.background},
-                 {"noise_sigma", o.noise_sigma},
-                 {"shadow", o.shadow},
-                 {"flicker", o.flicker},
-                 {"supersampling", o.supersampling},
-                 {"seed", o.seed},
-                 {"fill", o.camera.fill},
-                 {"distance_m", o.camera.distance_m},
-                 {"height_m", o.camera.height_m},
-                 {"frames", {{"start", o.motion.start}, {"end", o.motion.end},
-                             {"step", o.motion.step}}},
-                 {"fps_requested", o.motion.fps}};
+  json render = {
+      {"background", o.background.empty() ? std::string("procedural") : o.background},
+      {"noise_sigma", o.noise_sigma},
+      {"shadow", o.shadow},
+      {"flicker", o.flicker},
+      {"supersampling", o.supersampling},
+      {"seed", o.seed},
+      {"fill", o.camera.fill},
+      {"distance_m", o.camera.distance_m},
+      {"height_m", o.camera.height_m},
+      {"frames", {{"start", o.motion.start}, {"end", o.motion.end}, {"step", o.motion.step}}},
+      {"fps_requested", o.motion.fps}};
   json provenance = json::object();
   for (const auto& [key, value] : o.provenance) provenance[key] = value;
   return {{"frames", frames},
           {"fps", clip.fps},
           {"camera", cam},
           {"body", jbody},
-          {"source", {{"path", clip.source_path},
-                      {"joint_map", clip.joint_map_used},
-                      {"source_fps", clip.source_fps},
-                      {"source_frames", clip.source_frames},
-                      {"frame_times_s", times},
-                      {"frame_numbers", numbers}}},
+          {"source",
+           {{"path", clip.source_path},
+            {"joint_map", clip.joint_map_used},
+            {"source_fps", clip.source_fps},
+            {"source_frames", clip.source_frames},
+            {"frame_times_s", times},
+            {"frame_numbers", numbers}}},
           {"render", render},
           {"seed", o.seed},
           {"provenance", provenance},
-          {"part_labels", "0 = background, 1..10 = head, torso, left_upper_arm, left_lower_arm, "
-                          "right_upper_arm, right_lower_arm, left_upper_leg, left_lower_leg, "
-                          "right_upper_leg, right_lower_leg"}};
+          {"part_labels",
+           "0 = background, 1..10 = head, torso, left_upper_arm, left_lower_arm, "
+           "right_upper_arm, right_lower_arm, left_upper_leg, left_lower_leg, "
+           "right_upper_leg, right_lower_leg"}};
 }
 
 }  // namespace
 
-StatusOr<RenderSummary> RenderClip(const MotionClip& clip, const RenderOptions& options,
+StatusOr<RenderSummary> RenderClip(const MotionClip& clip,
+                                   const RenderOptions& options,
                                    const std::string& out_dir,
                                    const std::function<void(int done, int total)>& progress) {
   const auto start = std::chrono::steady_clock::now();
@@ -136,9 +142,9 @@ StatusOr<RenderSummary> RenderClip(const MotionClip& clip, const RenderOptions& 
     return OutOfRange("{}: the frame selection is empty", clip.source_path);
   }
   SILMOCAP_ASSIGN_OR_RETURN(CameraRig rig, MakeCameraRig(clip.poses, body, options.camera));
-  SILMOCAP_ASSIGN_OR_RETURN(ImageRgb8 background,
-                            MakeBackground(options.background, rig.camera.width_px,
-                                           rig.camera.height_px, options.seed));
+  SILMOCAP_ASSIGN_OR_RETURN(
+      ImageRgb8 background,
+      MakeBackground(options.background, rig.camera.width_px, rig.camera.height_px, options.seed));
   FrameRenderOptions fo;
   fo.noise_sigma = options.noise_sigma;
   fo.shadow = options.shadow;
@@ -169,15 +175,14 @@ StatusOr<RenderSummary> RenderClip(const MotionClip& clip, const RenderOptions& 
     if (progress) progress(i + 1, total);
   }
   SILMOCAP_RETURN_IF_ERROR(truth_file->Commit());
-  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic((fs::path(out_dir) / "sequence.json").string(),
-                                           SequenceJson(options, rig, body, clip, total).dump(2) +
-                                               "\n"));
+  SILMOCAP_RETURN_IF_ERROR(
+      WriteFileAtomic((fs::path(out_dir) / "sequence.json").string(),
+                      SequenceJson(options, rig, body, clip, total).dump(2) + "\n"));
   RenderSummary summary;
   summary.frames = total;
   summary.fps = clip.fps;
   summary.out_dir = out_dir;
-  summary.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }
 

@@ -87,13 +87,13 @@ class RayGenerator {
     inv_scale_ = 1.0 / cam.scale_px_per_m;
   }
   // raw_origin: the unadvanced origin (for the shadow receivers behind or below the body).
-  void Ray(double px, double py, glm::dvec3* origin, glm::dvec3* dir,
-           glm::dvec3* raw_origin) const {
+  void Ray(
+      double px, double py, glm::dvec3* origin, glm::dvec3* dir, glm::dvec3* raw_origin) const {
     if (ortho_) {
       const double x = (px - cam_.principal_px.x) * inv_scale_;
       const double y = (cam_.principal_px.y - py) * inv_scale_;
-      *origin = glm::dvec3(static_cast<float>(x), static_cast<float>(y),
-                           static_cast<float>(ortho_z_));
+      *origin =
+          glm::dvec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(ortho_z_));
       *dir = glm::dvec3(0.0, 0.0, -1.0);
       *raw_origin = *origin;
       return;
@@ -131,8 +131,11 @@ StatusOr<std::unique_ptr<FrameRenderer>> FrameRenderer::Create(const CameraRig& 
   SILMOCAP_RETURN_IF_ERROR(rig.camera.Validate());
   if (background.width != rig.camera.width_px || background.height != rig.camera.height_px ||
       background.pixels.size() != static_cast<size_t>(background.width) * background.height * 3) {
-    return InvalidArgument("background {}x{}: must match the camera's {}x{}", background.width,
-                           background.height, rig.camera.width_px, rig.camera.height_px);
+    return InvalidArgument("background {}x{}: must match the camera's {}x{}",
+                           background.width,
+                           background.height,
+                           rig.camera.width_px,
+                           rig.camera.height_px);
   }
   auto impl = std::make_unique<Impl>();
   impl->rig = rig;
@@ -165,8 +168,8 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
   }
   const glm::dvec3 centre = 0.5 * (lo + hi);
   const double radius = 0.5 * glm::length(hi - lo);
-  const PixelRect body_rect = opt.cull_to_body_bounds ? ProjectedRect(cam, lo, hi)
-                                                      : PixelRect{0, 0, w, h};
+  const PixelRect body_rect =
+      opt.cull_to_body_bounds ? ProjectedRect(cam, lo, hi) : PixelRect{0, 0, w, h};
 
   if (out->image.width != w || out->image.height != h) out->image = ImageRgb8(w, h);
   if (out->mask.width != w || out->mask.height != h) out->mask = ImageGray8(w, h);
@@ -196,77 +199,75 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
   };
 
   const auto frame_u = static_cast<uint64_t>(frame);
-  const bool plain_background =
-      !opt.shadow && opt.noise_sigma == 0.0 && gain == 1.0;
+  const bool plain_background = !opt.shadow && opt.noise_sigma == 0.0 && gain == 1.0;
   auto render_tile = [&](const tbb::blocked_range2d<int>& tile) {
     const int cx0 = tile.cols().begin(), cx1 = tile.cols().end();
     for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
-     for (int x8 = cx0; x8 < cx1; x8 += 8) {
-      // Centre rays of up to 8 neighbouring pixels go to Embree as one packet.
-      const int count = std::min(8, cx1 - x8);
-      glm::dvec3 po[8], pd[8];
-      SceneHit ph[8];
-      int lane_of[8];
-      int lanes = 0;
-      for (int k = 0; k < count; ++k) {
-        lane_of[k] = -1;
-        if (!body_rect.Contains(x8 + k, y)) continue;
-        glm::dvec3 unused;
-        rays.Ray(x8 + k + 0.5, y + 0.5, &po[lanes], &pd[lanes], &unused);
-        lane_of[k] = lanes++;
-      }
-      if (lanes > 0) scene.Intersect8(po, pd, lanes, ph);
-      for (int x = x8; x < x8 + count; ++x) {
-        const size_t idx = static_cast<size_t>(y) * w + x;
-        const bool may_hit = body_rect.Contains(x, y);
-        if (!may_hit && plain_background) {
-          // No ray can hit the body here and nothing else varies per ray: the background as is.
-          out->parts.pixels[idx] = 0;
-          out->mask.pixels[idx] = 0;
-          const uint8_t* b = bg.at(x, y);
-          uint8_t* p = out->image.at(x, y);
-          p[0] = b[0];
-          p[1] = b[1];
-          p[2] = b[2];
-          continue;
+      for (int x8 = cx0; x8 < cx1; x8 += 8) {
+        // Centre rays of up to 8 neighbouring pixels go to Embree as one packet.
+        const int count = std::min(8, cx1 - x8);
+        glm::dvec3 po[8], pd[8];
+        SceneHit ph[8];
+        int lane_of[8];
+        int lanes = 0;
+        for (int k = 0; k < count; ++k) {
+          lane_of[k] = -1;
+          if (!body_rect.Contains(x8 + k, y)) continue;
+          glm::dvec3 unused;
+          rays.Ray(x8 + k + 0.5, y + 0.5, &po[lanes], &pd[lanes], &unused);
+          lane_of[k] = lanes++;
         }
-        glm::dvec3 o, d, raw_o;
-        rays.Ray(x + 0.5, y + 0.5, &o, &d, &raw_o);
-        const SceneHit centre_hit = lane_of[x - x8] >= 0 ? ph[lane_of[x - x8]] : SceneHit();
-        out->parts.pixels[idx] = static_cast<uint8_t>(centre_hit.segment + 1);
-        out->mask.pixels[idx] = centre_hit.segment >= 0 ? 255 : 0;
-        glm::dvec3 colour(0.0);
-        if (n == 1) {
-          colour = centre_hit.segment >= 0 ? ShadeLambert(SegmentAt(centre_hit.segment),
-                                                          centre_hit.normal)
-                                           : background_colour(x, y, raw_o, d);
-        } else {
-          for (int j = 0; j < n; ++j) {
-            for (int i = 0; i < n; ++i) {
-              glm::dvec3 so, sd, sraw;
-              rays.Ray(x + (i + 0.5) / n, y + (j + 0.5) / n, &so, &sd,
-                         &sraw);
-              SceneHit sh;
-              if (may_hit) sh = scene.Intersect(so, sd);
-              colour += sh.segment >= 0 ? ShadeLambert(SegmentAt(sh.segment), sh.normal)
-                                        : background_colour(x, y, sraw, sd);
-            }
+        if (lanes > 0) scene.Intersect8(po, pd, lanes, ph);
+        for (int x = x8; x < x8 + count; ++x) {
+          const size_t idx = static_cast<size_t>(y) * w + x;
+          const bool may_hit = body_rect.Contains(x, y);
+          if (!may_hit && plain_background) {
+            // No ray can hit the body here and nothing else varies per ray: the background as is.
+            out->parts.pixels[idx] = 0;
+            out->mask.pixels[idx] = 0;
+            const uint8_t* b = bg.at(x, y);
+            uint8_t* p = out->image.at(x, y);
+            p[0] = b[0];
+            p[1] = b[1];
+            p[2] = b[2];
+            continue;
           }
-          colour /= static_cast<double>(n * n);
-        }
-        colour *= gain;
-        if (opt.noise_sigma > 0.0) {
-          double n0, n1, n2, n3;
-          GaussianPair(opt.seed, frame_u, idx, 0, &n0, &n1);
-          GaussianPair(opt.seed, frame_u, idx, 1, &n2, &n3);
-          colour += opt.noise_sigma * glm::dvec3(n0, n1, n2);
-        }
-        uint8_t* p = out->image.at(x, y);
-        for (int c = 0; c < 3; ++c) {
-          p[c] = static_cast<uint8_t>(std::clamp(colour[c], 0.0, 255.0) + 0.5);
+          glm::dvec3 o, d, raw_o;
+          rays.Ray(x + 0.5, y + 0.5, &o, &d, &raw_o);
+          const SceneHit centre_hit = lane_of[x - x8] >= 0 ? ph[lane_of[x - x8]] : SceneHit();
+          out->parts.pixels[idx] = static_cast<uint8_t>(centre_hit.segment + 1);
+          out->mask.pixels[idx] = centre_hit.segment >= 0 ? 255 : 0;
+          glm::dvec3 colour(0.0);
+          if (n == 1) {
+            colour = centre_hit.segment >= 0
+                         ? ShadeLambert(SegmentAt(centre_hit.segment), centre_hit.normal)
+                         : background_colour(x, y, raw_o, d);
+          } else {
+            for (int j = 0; j < n; ++j) {
+              for (int i = 0; i < n; ++i) {
+                glm::dvec3 so, sd, sraw;
+                rays.Ray(x + (i + 0.5) / n, y + (j + 0.5) / n, &so, &sd, &sraw);
+                SceneHit sh;
+                if (may_hit) sh = scene.Intersect(so, sd);
+                colour += sh.segment >= 0 ? ShadeLambert(SegmentAt(sh.segment), sh.normal)
+                                          : background_colour(x, y, sraw, sd);
+              }
+            }
+            colour /= static_cast<double>(n * n);
+          }
+          colour *= gain;
+          if (opt.noise_sigma > 0.0) {
+            double n0, n1, n2, n3;
+            GaussianPair(opt.seed, frame_u, idx, 0, &n0, &n1);
+            GaussianPair(opt.seed, frame_u, idx, 1, &n2, &n3);
+            colour += opt.noise_sigma * glm::dvec3(n0, n1, n2);
+          }
+          uint8_t* p = out->image.at(x, y);
+          for (int c = 0; c < 3; ++c) {
+            p[c] = static_cast<uint8_t>(std::clamp(colour[c], 0.0, 255.0) + 0.5);
+          }
         }
       }
-     }
     }
   };
 
@@ -300,8 +301,8 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
       if (label > 0) ++coverage.visible_px[label - 1];
     }
   }
-  const int64_t in_rect = static_cast<int64_t>(body_rect.x1 - body_rect.x0) *
-                          std::max(0, body_rect.y1 - body_rect.y0);
+  const int64_t in_rect =
+      static_cast<int64_t>(body_rect.x1 - body_rect.x0) * std::max(0, body_rect.y1 - body_rect.y0);
   out->primary_rays = std::max<int64_t>(0, in_rect) * n * n;
   out->truth = ComputeFrameTruth(frame, pose, impl_->body, cam, coverage);
   return Status::Ok();

@@ -40,8 +40,9 @@ struct RenderSetup {
   std::unique_ptr<FrameRenderer> renderer;
 };
 
-RenderSetup MakeSetup(const CameraOptions& co, const FrameRenderOptions& fo,
-                const std::vector<SkeletonPose>& clip = {TestPose()}) {
+RenderSetup MakeSetup(const CameraOptions& co,
+                      const FrameRenderOptions& fo,
+                      const std::vector<SkeletonPose>& clip = {TestPose()}) {
   RenderSetup s;
   auto rig = MakeCameraRig(clip, s.body, co);
   EXPECT_TRUE(rig.ok()) << rig.status().message();
@@ -54,8 +55,10 @@ RenderSetup MakeSetup(const CameraOptions& co, const FrameRenderOptions& fo,
   return s;
 }
 
-RenderedFrame RenderOne(const CameraOptions& co, const FrameRenderOptions& fo,
-                        const SkeletonPose& pose = TestPose(), int frame = 0) {
+RenderedFrame RenderOne(const CameraOptions& co,
+                        const FrameRenderOptions& fo,
+                        const SkeletonPose& pose = TestPose(),
+                        int frame = 0) {
   RenderSetup s = MakeSetup(co, fo, {pose});
   RenderedFrame out;
   const Status st = s.renderer->Render(pose, frame, &out);
@@ -66,16 +69,18 @@ RenderedFrame RenderOne(const CameraOptions& co, const FrameRenderOptions& fo,
 // Independent rasterisation: each capped cylinder's orthographic footprint is the convex hull of
 // its two projected end ellipses (built here from the joints with OpenCV, not with the
 // renderer's intersection code), sampled at pixel centres.
-std::vector<cv::Mat> AnalyticFootprints(const FrameTruth& truth, const BodyDimensions& body,
-                                        const Camera& cam, const SkeletonPose& camera_pose) {
+std::vector<cv::Mat> AnalyticFootprints(const FrameTruth& truth,
+                                        const BodyDimensions& body,
+                                        const Camera& cam,
+                                        const SkeletonPose& camera_pose) {
   std::vector<cv::Mat> out;
   for (int i = 0; i < kNumSegments; ++i) {
     const Segment s = SegmentAt(i);
     const glm::dvec3 a = truth.joints3d[Index(ProximalJoint(s))];
     const glm::dvec3 b = truth.joints3d[Index(DistalJoint(s))];
     const glm::dvec3 axis = glm::normalize(b - a);
-    glm::dvec3 u = s == Segment::kTorso ? camera_pose.torso_left
-                                        : glm::cross(axis, glm::dvec3(0.3, 0.5, 0.7));
+    glm::dvec3 u =
+        s == Segment::kTorso ? camera_pose.torso_left : glm::cross(axis, glm::dvec3(0.3, 0.5, 0.7));
     u = glm::normalize(u - glm::dot(u, axis) * axis);
     const glm::dvec3 v = glm::cross(axis, u);
     const double ru = 0.5 * body.diameter(s);
@@ -192,8 +197,8 @@ TEST(RenderFrame, Joints2dAreProjectionsOfJoints3d) {
       const glm::dvec3 c = s.rig.camera.CameraFromWorld(world[j]);
       EXPECT_NEAR(glm::length(c - f.truth.joints3d[j]), 0.0, 1e-9);
     }
-    EXPECT_NEAR(f.truth.scale, s.rig.camera.LocalScale(f.truth.joints3d[Index(Joint::kPelvis)]),
-                1e-9);
+    EXPECT_NEAR(
+        f.truth.scale, s.rig.camera.LocalScale(f.truth.joints3d[Index(Joint::kPelvis)]), 1e-9);
   }
 }
 
@@ -209,9 +214,8 @@ TEST(RenderFrame, NearerEndAgreesWithJointDepth) {
         const Segment s = SegmentAt(i);
         const glm::dvec3 a = f.truth.joints3d[Index(ProximalJoint(s))];
         const glm::dvec3 b = f.truth.joints3d[Index(DistalJoint(s))];
-        const bool distal_nearer = type == CameraType::kOrthographic
-                                       ? b.z > a.z
-                                       : glm::length(b) < glm::length(a);
+        const bool distal_nearer =
+            type == CameraType::kOrthographic ? b.z > a.z : glm::length(b) < glm::length(a);
         EXPECT_EQ(f.truth.segments[i].nearer_end,
                   distal_nearer ? NearerEnd::kDistal : NearerEnd::kProximal)
             << SegmentName(s) << " azimuth " << az;
@@ -237,8 +241,7 @@ TEST(RenderFrame, OrthographicForeshorteningIsCosTilt) {
     if (s == Segment::kHead) continue;  // the head's tilt parameter is the torso's
     const double expected = std::cos(f.truth.params.tilt_deg(s) * M_PI / 180.0);
     EXPECT_NEAR(f.truth.segments[i].foreshortening, expected, 1e-9) << SegmentName(s);
-    EXPECT_NEAR(f.truth.segments[i].angle_deg, f.truth.params.angle_deg(s), 1e-6)
-        << SegmentName(s);
+    EXPECT_NEAR(f.truth.segments[i].angle_deg, f.truth.params.angle_deg(s), 1e-6) << SegmentName(s);
   }
 }
 
@@ -390,9 +393,9 @@ TEST(RenderFrame, BadOptionsNameTheField) {
   EXPECT_FALSE(MakeCameraRig({}, Table1Body(), CameraOptions()).ok());
   auto rig = MakeCameraRig({TestPose()}, Table1Body(), CameraOptions());
   ASSERT_TRUE(rig.ok());
-  expect_field(FrameRenderer::Create(*rig, Table1Body(), ImageRgb8(10, 10), FrameRenderOptions())
-                   .status(),
-               "background");
+  expect_field(
+      FrameRenderer::Create(*rig, Table1Body(), ImageRgb8(10, 10), FrameRenderOptions()).status(),
+      "background");
 }
 
 TEST(Background, MissingFileIsNamedAndProceduralIsSeeded) {

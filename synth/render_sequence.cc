@@ -2,7 +2,8 @@
 
 namespace silmocap {
 
-StatusOr<RenderSummary> RenderSequence(const RenderOptions& options, const std::string& out_dir,
+StatusOr<RenderSummary> RenderSequence(const RenderOptions& options,
+                                       const std::string& out_dir,
                                        const std::function<void(int done, int total)>& progress) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   SILMOCAP_ASSIGN_OR_RETURN(MotionClip clip, LoadMotionClip(options.motion, RenderBody(options)));

@@ -27,18 +27,18 @@ namespace silmocap {
 // background, render.size -> camera.width_px/height_px, render.noise -> noise_sigma,
 // render.seed -> seed, body.perturb -> body_perturb. Validate() checks every field (and camera).
 struct RenderOptions {
-  MotionOptions motion;               // clip, joint map, resampling and frame range
-  CameraOptions camera;               // synth/camera_rig.h
-  double body_height_m = 1.75;        // Table 1 body height (m), [0.5, 3]
-  double body_perturb = 0.0;          // PerturbBody fraction, [0, 0.5), seeded by `seed`
-  double torso_depth_ratio = 0.5;     // BodyDimensions::torso_depth_ratio, (0, 1]
-  std::string background;             // image file, or "" / "procedural" for a seeded texture
-  double noise_sigma = 0.0;           // Gaussian sensor noise (8-bit levels), [0, 100]
-  bool shadow = false;                // cast shadow on the ground / backdrop (never in masks)
-  double flicker = 0.0;               // per-frame illumination gain jitter (fraction, [0, 0.5])
-  int supersampling = 1;              // colour rays per pixel per axis, [1, 4]
-  int threads = 0;                    // worker threads, [0, 256]; 0 = all cores
-  uint64_t seed = 1;                  // noise, flicker, procedural texture, body perturbation
+  MotionOptions motion;            // clip, joint map, resampling and frame range
+  CameraOptions camera;            // synth/camera_rig.h
+  double body_height_m = 1.75;     // Table 1 body height (m), [0.5, 3]
+  double body_perturb = 0.0;       // PerturbBody fraction, [0, 0.5), seeded by `seed`
+  double torso_depth_ratio = 0.5;  // BodyDimensions::torso_depth_ratio, (0, 1]
+  std::string background;          // image file, or "" / "procedural" for a seeded texture
+  double noise_sigma = 0.0;        // Gaussian sensor noise (8-bit levels), [0, 100]
+  bool shadow = false;             // cast shadow on the ground / backdrop (never in masks)
+  double flicker = 0.0;            // per-frame illumination gain jitter (fraction, [0, 0.5])
+  int supersampling = 1;           // colour rays per pixel per axis, [1, 4]
+  int threads = 0;                 // worker threads, [0, 256]; 0 = all cores
+  uint64_t seed = 1;               // noise, flicker, procedural texture, body perturbation
   // Recorded verbatim under "provenance" in sequence.json (git revision, library versions).
   // synth cannot know them itself; the CLI and the experiment runner fill them in.
   std::vector<std::pair<std::string, std::string>> provenance;
@@ -58,13 +58,16 @@ BodyDimensions RenderBody(const RenderOptions& options);
 
 // LoadMotionClip(options.motion) then RenderClip. `progress` (optional) is called after each
 // frame with (frames done, total).
-StatusOr<RenderSummary> RenderSequence(const RenderOptions& options, const std::string& out_dir,
-                                       const std::function<void(int done, int total)>& progress = {});
+StatusOr<RenderSummary> RenderSequence(
+    const RenderOptions& options,
+    const std::string& out_dir,
+    const std::function<void(int done, int total)>& progress = {});
 
 // Renders an already loaded world-frame clip into out_dir (same layout and files as
 // RenderSequence; options.motion is only recorded in sequence.json). The camera is fitted to the
 // whole clip (synth/camera_rig.h); frames are rendered and written one at a time.
-StatusOr<RenderSummary> RenderClip(const MotionClip& clip, const RenderOptions& options,
+StatusOr<RenderSummary> RenderClip(const MotionClip& clip,
+                                   const RenderOptions& options,
                                    const std::string& out_dir,
                                    const std::function<void(int done, int total)>& progress = {});
 

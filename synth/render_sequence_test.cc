@@ -1,5 +1,7 @@
 // RenderClip / RenderOptions: the on-disk layout later stages rely on. Uses a hand-built clip so
 // it runs without the BVH loader.
+#include "synth/render_sequence.h"
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -10,7 +12,6 @@
 
 #include "core/frame_records.h"
 #include "core/image_io.h"
-#include "synth/render_sequence.h"
 
 namespace silmocap {
 namespace {
@@ -116,8 +117,12 @@ TEST(RenderClip, SameSeedGivesByteIdenticalFilesAndThreadsDoNotMatter) {
   ASSERT_TRUE(RenderClip(HandClip(2), o, b).ok());
   o.seed = 12;
   ASSERT_TRUE(RenderClip(HandClip(2), o, c).ok());
-  for (const char* f : {"frames/000000.png", "frames/000001.png", "masks/000001.png",
-                        "parts/000001.png", "truth.jsonl", "sequence.json"}) {
+  for (const char* f : {"frames/000000.png",
+                        "frames/000001.png",
+                        "masks/000001.png",
+                        "parts/000001.png",
+                        "truth.jsonl",
+                        "sequence.json"}) {
     EXPECT_EQ(Slurp(a + "/" + f), Slurp(b + "/" + f)) << f;
   }
   EXPECT_NE(Slurp(a + "/frames/000001.png"), Slurp(c + "/frames/000001.png"));

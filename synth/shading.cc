@@ -12,16 +12,16 @@ std::array<uint8_t, 3> PartColor(Segment s) {
   // hues (so part labels are recoverable by colour), none close to the greys, beiges, browns and
   // desaturated greens of the background photographs (data/backgrounds) and procedural texture.
   static constexpr std::array<std::array<uint8_t, 3>, kNumSegments> kColors = {{
-      {220, 180, 30},   // head: gold
-      {200, 40, 40},    // torso: red
-      {40, 170, 60},    // left upper arm: green
-      {30, 200, 190},   // left lower arm: cyan
-      {60, 80, 220},    // right upper arm: blue
-      {170, 60, 210},   // right lower arm: purple
-      {240, 120, 20},   // left upper leg: orange
-      {150, 210, 30},   // left lower leg: lime
-      {220, 50, 150},   // right upper leg: magenta
-      {30, 120, 170},   // right lower leg: steel blue
+      {220, 180, 30},  // head: gold
+      {200, 40, 40},   // torso: red
+      {40, 170, 60},   // left upper arm: green
+      {30, 200, 190},  // left lower arm: cyan
+      {60, 80, 220},   // right upper arm: blue
+      {170, 60, 210},  // right lower arm: purple
+      {240, 120, 20},  // left upper leg: orange
+      {150, 210, 30},  // left lower leg: lime
+      {220, 50, 150},  // right upper leg: magenta
+      {30, 120, 170},  // right lower leg: steel blue
   }};
   return kColors[Index(s)];
 }
@@ -55,8 +55,8 @@ double UniformFromHash(uint64_t h) {
   return (static_cast<double>(h >> 11) + 0.5) * (1.0 / 9007199254740992.0);
 }
 
-void GaussianPair(uint64_t seed, uint64_t frame, uint64_t pixel, uint64_t stream, double* n0,
-                  double* n1) {
+void GaussianPair(
+    uint64_t seed, uint64_t frame, uint64_t pixel, uint64_t stream, double* n0, double* n1) {
   const double u1 = UniformFromHash(HashCounters(seed, frame, pixel, 2 * stream));
   const double u2 = UniformFromHash(HashCounters(seed, frame, pixel, 2 * stream + 1));
   const double r = std::sqrt(-2.0 * std::log(u1));
@@ -68,8 +68,8 @@ void GaussianPair(uint64_t seed, uint64_t frame, uint64_t pixel, uint64_t stream
 double FlickerGain(uint64_t seed, int frame, double flicker) {
   if (flicker == 0.0) return 1.0;
   // Stream constant keeps the flicker draw independent of the per-pixel noise draws.
-  const double u = UniformFromHash(HashCounters(seed, static_cast<uint64_t>(frame),
-                                                0xFFFFFFFFFFFFull, 0xF11C4E5ull));
+  const double u = UniformFromHash(
+      HashCounters(seed, static_cast<uint64_t>(frame), 0xFFFFFFFFFFFFull, 0xF11C4E5ull));
   return 1.0 + flicker * (2.0 * u - 1.0);
 }
 

@@ -34,8 +34,8 @@ uint64_t HashCounters(uint64_t seed, uint64_t frame, uint64_t pixel, uint64_t st
 // Uniform in (0, 1) from the hash's top 53 bits.
 double UniformFromHash(uint64_t h);
 // Two independent standard normals from (seed, frame, pixel, stream) by Box-Muller.
-void GaussianPair(uint64_t seed, uint64_t frame, uint64_t pixel, uint64_t stream, double* n0,
-                  double* n1);
+void GaussianPair(
+    uint64_t seed, uint64_t frame, uint64_t pixel, uint64_t stream, double* n0, double* n1);
 // Per-frame illumination gain, uniform in [1 - flicker, 1 + flicker] (1 when flicker = 0).
 double FlickerGain(uint64_t seed, int frame, double flicker);
 

@@ -1,7 +1,7 @@
 // End-to-end tests of the evaluation harness (issue 4 part 6, issue 5 parts 1 and 3): `run` on a
 // short clip, determinism, resumable sweeps and the regression gate. Clips are short and images
 // small so the whole file runs in seconds.
-#include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,8 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include <unistd.h>
-
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "core/frame_records.h"
@@ -44,7 +43,9 @@ fs::path Scratch(const std::string& name) {
 // A render cache shared by the tests of this file (the renders are identical).
 // The render cache is shared by all processes on purpose: concurrent renders of one hash are
 // safe (EnsureRender renames into place; the loser discards its copy).
-std::string Cache() { return (fs::path(testing::TempDir()) / "silmocap_harness_e2e_cache").string(); }
+std::string Cache() {
+  return (fs::path(testing::TempDir()) / "silmocap_harness_e2e_cache").string();
+}
 
 ExperimentConfig ShortWalk() {
   StatusOr<ExperimentConfig> c = LoadConfigString(kShortWalk, "short_walk");
@@ -108,8 +109,12 @@ TEST(HarnessRun, ShortClipGivesSaneKeyFrameNumbers) {
   options.show_progress = false;
   StatusOr<RunResult> r = RunExperiment(ShortWalk(), options);
   ASSERT_TRUE(r.ok()) << r.status().message();
-  for (const char* f : {"config.resolved.yaml", "frames.csv", "summary.json", "summary.md",
-                        "poses.jsonl", "motion.bvh"}) {
+  for (const char* f : {"config.resolved.yaml",
+                        "frames.csv",
+                        "summary.json",
+                        "summary.md",
+                        "poses.jsonl",
+                        "motion.bvh"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   StatusOr<RunSummary> s = ReadRunSummary(out.string());
@@ -131,8 +136,8 @@ TEST(HarnessRun, ShortClipGivesSaneKeyFrameNumbers) {
             s->Get("methods.ours_auto.keyframes.mpjae_deg.mean"));
   // The baseline clicks 14 joints per key frame on top of its direction inputs.
   EXPECT_GE(s->Get("methods.taylor.inputs"), 14 * s->Get("keyframes"));
-  EXPECT_NEAR(s->Get("input_ratio"),
-              s->Get("methods.ours.inputs") / s->Get("methods.taylor.inputs"), 1e-9);
+  EXPECT_NEAR(
+      s->Get("input_ratio"), s->Get("methods.ours.inputs") / s->Get("methods.taylor.inputs"), 1e-9);
   // ours_auto gives no joint corrections.
   EXPECT_EQ(s->Get("methods.ours_auto.inputs_breakdown.joints"), 0);
 }
@@ -141,8 +146,10 @@ TEST(HarnessRun, TaylorBaselineWithExactClicksIsBelowFiveDegrees) {
   // Taylor (2000) as he describes it: exact joint clicks, and a depth direction for every segment
   // that is visibly out of the image plane (threshold 0.99, lift in-plane ratio to match).
   ExperimentConfig config = ShortWalk();
-  ASSERT_TRUE(ApplyOverrides(&config, {"user.click_noise_px=0", "user.foreshortening_threshold=0.99",
-                                       "solver.lift3d.in_plane_ratio=0.99"})
+  ASSERT_TRUE(ApplyOverrides(&config,
+                             {"user.click_noise_px=0",
+                              "user.foreshortening_threshold=0.99",
+                              "solver.lift3d.in_plane_ratio=0.99"})
                   .ok());
   const fs::path out = Scratch("exact");
   StatusOr<RunSummary> s = RunAndRead(config, out);

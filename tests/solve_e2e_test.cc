@@ -1,5 +1,7 @@
 // End to end: render a short walk (synth), solve it (solver), score the 2D joints against the
 // renderer's truth; and the `silmocap solve` CLI on good and bad input.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -7,8 +9,6 @@
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -66,7 +66,8 @@ double SolveEndToEnd::body_height_m_ = 1.75;
 
 int RunCli(const std::string& args, std::string* output) {
   const std::string log = (kTmp / "cli.log").string();
-  const std::string cmd = std::string(SILMOCAP_BINARY_DIR) + "/silmocap " + args + " > " + log + " 2>&1";
+  const std::string cmd =
+      std::string(SILMOCAP_BINARY_DIR) + "/silmocap " + args + " > " + log + " 2>&1";
   const int rc = std::system(cmd.c_str());
   std::ifstream in(log);
   output->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -75,15 +76,17 @@ int RunCli(const std::string& args, std::string* output) {
 
 TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHeight) {
   ASSERT_TRUE(render_status_.ok()) << render_status_.message();
-  StatusOr<std::vector<FrameTruth>> truth = ReadTruthFile((kTmp / "render" / "truth.jsonl").string());
+  StatusOr<std::vector<FrameTruth>> truth =
+      ReadTruthFile((kTmp / "render" / "truth.jsonl").string());
   ASSERT_TRUE(truth.ok()) << truth.status().message();
-  StatusOr<std::unique_ptr<FrameSource>> source = FrameSource::Open((kTmp / "render" / "frames").string());
+  StatusOr<std::unique_ptr<FrameSource>> source =
+      FrameSource::Open((kTmp / "render" / "frames").string());
   ASSERT_TRUE(source.ok()) << source.status().message();
   SolverOptions options;
   options.background.warmup_frames = 40;
   int observed = 0;
-  StatusOr<std::vector<Frame2d>> frames = Solve2dSequence(
-      **source, options, {}, [&](int, const ImageGray8& mask, const Frame2d& f) {
+  StatusOr<std::vector<Frame2d>> frames =
+      Solve2dSequence(**source, options, {}, [&](int, const ImageGray8& mask, const Frame2d& f) {
         ++observed;
         if (f.status == "ok") {
           EXPECT_FALSE(mask.empty());
@@ -128,8 +131,12 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
   ASSERT_FALSE(errors.empty());
   std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
   const double median = errors[errors.size() / 2];
-  std::printf("e2e: %d scored frames of %zu (all frames: %d), median 2D joint error %.2f%% of height\n", unoccluded,
-              frames->size(), score_all ? 1 : 0, 100.0 * median);
+  std::printf(
+      "e2e: %d scored frames of %zu (all frames: %d), median 2D joint error %.2f%% of height\n",
+      unoccluded,
+      frames->size(),
+      score_all ? 1 : 0,
+      100.0 * median);
   EXPECT_LT(median, 0.05);
 
   // The 3D pass with the true orientation and directions on every 5th frame.
@@ -139,8 +146,9 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
     k.frame = static_cast<int>(i);
     k.orientation = (*truth)[i].orientation;
     for (int s = 1; s < kNumSegments; ++s) {
-      k.direction[s] = (*truth)[i].segments[s].nearer_end == NearerEnd::kDistal ? DepthDirection::kToward
-                                                                                : DepthDirection::kAway;
+      k.direction[s] = (*truth)[i].segments[s].nearer_end == NearerEnd::kDistal
+                           ? DepthDirection::kToward
+                           : DepthDirection::kAway;
     }
     inputs.Add(k);
   }
@@ -162,7 +170,8 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
   ASSERT_FALSE(errors3d.empty());
   std::nth_element(errors3d.begin(), errors3d.begin() + errors3d.size() / 2, errors3d.end());
   // Reported, not asserted: the 3D bound belongs to the evaluation issue.
-  std::printf("e2e: %zu key frames, median pelvis-relative 3D joint error %.3f m\n", keys.size(),
+  std::printf("e2e: %zu key frames, median pelvis-relative 3D joint error %.3f m\n",
+              keys.size(),
               errors3d[errors3d.size() / 2]);
   const fs::path out = kTmp / "api_out";
   ASSERT_TRUE(WriteSolveOutputs(**source, *frames, *solved, options, 25.0, out.string()).ok());
@@ -178,9 +187,10 @@ TEST_F(SolveEndToEnd, CliWritesOutputsAndResolvedOptions) {
   ASSERT_TRUE(render_status_.ok()) << render_status_.message();
   const fs::path out = kTmp / "cli_out";
   std::string log;
-  const int rc = RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + out.string() +
-                            " --keyframes every:4 --set background.warmup_frames=40 --no-overlays",
-                        &log);
+  const int rc =
+      RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + out.string() +
+                 " --keyframes every:4 --set background.warmup_frames=40 --no-overlays",
+             &log);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_TRUE(fs::exists(out / "poses.jsonl"));
   EXPECT_TRUE(fs::exists(out / "motion.bvh"));
@@ -201,8 +211,8 @@ TEST_F(SolveEndToEnd, CliErrorsNameTheInputAndExitNonZero) {
   const fs::path bad_inputs = kTmp / "bad_inputs.yaml";
   std::ofstream(bad_inputs) << "keyframes:\n  - frame: 0\n    orientation: sideways\n";
   ASSERT_TRUE(render_status_.ok()) << render_status_.message();
-  EXPECT_NE(RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + (kTmp / "y").string() +
-                       " --inputs " + bad_inputs.string(),
+  EXPECT_NE(RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " +
+                       (kTmp / "y").string() + " --inputs " + bad_inputs.string(),
                    &log),
             0);
   EXPECT_NE(log.find(bad_inputs.string() + ":3"), std::string::npos) << log;
@@ -210,15 +220,16 @@ TEST_F(SolveEndToEnd, CliErrorsNameTheInputAndExitNonZero) {
   // An inputs file naming a frame the input does not have (the render has 40 frames).
   const fs::path far_inputs = kTmp / "far_inputs.yaml";
   std::ofstream(far_inputs) << "keyframes:\n  - frame: 500\n    orientation: left\n";
-  EXPECT_NE(RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + (kTmp / "w").string() +
-                       " --inputs " + far_inputs.string() + " --no-overlays",
-                   &log),
-            0);
+  EXPECT_NE(
+      RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + (kTmp / "w").string() +
+                 " --inputs " + far_inputs.string() + " --no-overlays",
+             &log),
+      0);
   EXPECT_NE(log.find("frame 500 is outside the input"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(kTmp / "w" / "poses.jsonl"));
 
-  EXPECT_NE(RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " + (kTmp / "z").string() +
-                       " --set fit2d.angle_divisions=abc",
+  EXPECT_NE(RunCli("solve " + (kTmp / "render" / "frames").string() + " --out " +
+                       (kTmp / "z").string() + " --set fit2d.angle_divisions=abc",
                    &log),
             0);
   EXPECT_NE(log.find("fit2d.angle_divisions = 'abc': not an integer"), std::string::npos) << log;
@@ -240,7 +251,7 @@ TEST_F(SolveEndToEnd, CliMakesFramesWithUserJointsKeyFrames) {
   StatusOr<std::vector<SolvedFrame>> poses = ReadPosesFile((out / "poses.jsonl").string());
   ASSERT_TRUE(poses.ok()) << poses.status().message();
   ASSERT_GT(poses->size(), 10u);
-  EXPECT_TRUE((*poses)[7].keyframe);   // not on the every:10 grid: added for the user's joint
+  EXPECT_TRUE((*poses)[7].keyframe);  // not on the every:10 grid: added for the user's joint
   EXPECT_FALSE((*poses)[6].keyframe);
   EXPECT_NEAR((*poses)[7].joints2d[Index(Joint::kLeftWrist)].x, 100.0, 1e-9);
 }
