@@ -1,25 +1,36 @@
 # core: the shared vocabulary (body model, poses, cameras, records, user inputs, BVH, image I/O).
-set(CORE_SRCS
-  status.cc
-  body_model.cc
-  pose.cc
-  camera.cc
-  orientation.cc
-  frame_records.cc
-  progress.cc
-)
-set(CORE_TESTS)
-set(CORE_BENCH)
-include(${CMAKE_CURRENT_SOURCE_DIR}/bvh.cmake)          # BVH read/write + core tests
-include(${CMAKE_CURRENT_SOURCE_DIR}/image_io.cmake)     # PNG/JPEG I/O (OpenImageIO)
-include(${CMAKE_CURRENT_SOURCE_DIR}/user_inputs.cmake)  # user-input records and YAML
-
 silmocap_add_library(silmocap_core
-  SRCS ${CORE_SRCS}
+  SRCS
+    body_model.cc
+    bvh.cc
+    bvh_writer.cc
+    camera.cc
+    frame_records.cc
+    image_io.cc
+    library_versions.cc
+    orientation.cc
+    pose.cc
+    progress.cc
+    status.cc
+    user_inputs.cc
   DEPS glm::glm fmt::fmt
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp OpenImageIO::OpenImageIO
 )
-silmocap_add_test(silmocap_core_test SRCS ${CORE_TESTS} DEPS silmocap_core nlohmann_json::nlohmann_json)
-if(CORE_BENCH)
-  silmocap_add_benchmark(silmocap_core_bench SRCS ${CORE_BENCH} DEPS silmocap_core)
-endif()
+# yaml-cpp 0.7 has no version macro: pass the package version CMake found.
+set_source_files_properties(library_versions.cc PROPERTIES
+  COMPILE_DEFINITIONS "SILMOCAP_YAML_CPP_VERSION=\"${yaml-cpp_VERSION}\"")
+
+silmocap_add_test(silmocap_core_test
+  SRCS
+    body_model_test.cc
+    bvh_test.cc
+    bvh_writer_test.cc
+    camera_test.cc
+    frame_records_test.cc
+    image_io_test.cc
+    orientation_test.cc
+    pose_test.cc
+    user_inputs_test.cc
+  DEPS silmocap_core nlohmann_json::nlohmann_json
+)
+silmocap_add_benchmark(silmocap_core_bench SRCS bvh_bench.cc DEPS silmocap_core)

@@ -1,18 +1,41 @@
-# experiments: configs, runner, sweeps, gate, reports, and the CLI.
-set(EXPERIMENTS_SRCS)
-set(EXPERIMENTS_TESTS)
-include(${CMAKE_CURRENT_SOURCE_DIR}/commands.cmake)
-
+# experiments: configs, the runner, sweeps, the gate and reports (a library), the CLI's commands
+# (a library of their own that only parses flags), and the `silmocap` executable.
 silmocap_add_library(silmocap_experiments
-  SRCS ${EXPERIMENTS_SRCS}
+  SRCS
+    build_info.cc
+    config.cc
+    gate.cc
+    report.cc
+    run_experiment.cc
+    solver_keys.cc
+    sweep.cc
+    taylor_baseline.cc
   DEPS silmocap_core silmocap_synth silmocap_solver silmocap_eval
-  PRIVATE_DEPS CLI11::CLI11 yaml-cpp nlohmann_json::nlohmann_json TBB::tbb
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json
 )
 target_compile_definitions(silmocap_experiments PRIVATE SILMOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+silmocap_add_library(silmocap_commands
+  SRCS
+    gate_command.cc
+    render_command.cc
+    report_command.cc
+    run_command.cc
+    solve_command.cc
+    sweep_command.cc
+  DEPS silmocap_experiments
+  PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json
+)
+
 add_executable(silmocap main.cc)
-target_link_libraries(silmocap PRIVATE silmocap_experiments CLI11::CLI11 silmocap_warnings)
+target_link_libraries(silmocap PRIVATE silmocap_commands CLI11::CLI11 silmocap_warnings)
 set_target_properties(silmocap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
-silmocap_add_test(silmocap_experiments_test SRCS ${EXPERIMENTS_TESTS}
-  DEPS silmocap_experiments yaml-cpp nlohmann_json::nlohmann_json)
+silmocap_add_test(silmocap_experiments_test
+  SRCS config_test.cc solver_keys_test.cc
+  DEPS silmocap_experiments yaml-cpp nlohmann_json::nlohmann_json
+)
+silmocap_add_benchmark(pipeline_bench
+  SRCS pipeline_bench.cc
+  DEPS silmocap_synth silmocap_solver TBB::tbb
+)

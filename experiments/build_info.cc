@@ -2,16 +2,10 @@
 
 #include <cstdio>
 
-#include <OpenImageIO/oiioversion.h>
-#include <ceres/version.h>
-#include <embree3/rtcore_config.h>
-#include <fmt/core.h>
-#include <opencv2/core/version.hpp>
+#include "core/library_versions.h"
+#include "solver/library_versions.h"
+#include "synth/library_versions.h"
 
-// yaml-cpp 0.7 has no version macro; experiments/commands.cmake passes the CMake package version.
-#ifndef SILMOCAP_YAML_CPP_VERSION
-#define SILMOCAP_YAML_CPP_VERSION "unknown"
-#endif
 #ifndef SILMOCAP_SOURCE_DIR
 #define SILMOCAP_SOURCE_DIR "."
 #endif
@@ -62,16 +56,11 @@ std::string GitRevision(const std::string& source_dir) {
 }
 
 std::vector<std::pair<std::string, std::string>> LibraryVersions() {
-  return {
-      {"opencv", CV_VERSION},
-      {"embree", RTC_VERSION_STRING},
-      {"openimageio", OIIO_VERSION_STRING},
-      {"ceres", CERES_VERSION_STRING},
-      {"yaml_cpp", SILMOCAP_YAML_CPP_VERSION},
-      {"fmt",
-       fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100)},
-      {"compiler", fmt::format("gcc {}", __VERSION__)},
-  };
+  // Fixed order: the solver's, the renderer's, then core's (the order resolved configs show).
+  LibraryVersionList out = SolverLibraryVersions();
+  for (auto& kv : SynthLibraryVersions()) out.push_back(std::move(kv));
+  for (auto& kv : CoreLibraryVersions()) out.push_back(std::move(kv));
+  return out;
 }
 
 std::string SourceDir() { return SILMOCAP_SOURCE_DIR; }

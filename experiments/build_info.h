@@ -13,8 +13,8 @@ namespace silmocap {
 // at build time) so a rebuilt-but-unchanged binary reports the tree it actually ran from.
 std::string GitRevision(const std::string& source_dir);
 
-// (library, version) pairs from the version macros seen at compile time, in a fixed order:
-// OpenCV, Embree, OpenImageIO, Ceres, yaml-cpp, fmt, compiler.
+// (library, version) pairs from the version macros each module saw at compile time, in a fixed
+// order: OpenCV, Embree, OpenImageIO, yaml-cpp, fmt, compiler.
 std::vector<std::pair<std::string, std::string>> LibraryVersions();
 
 // ("git_revision", ...) followed by LibraryVersions(): what a render records as its provenance.

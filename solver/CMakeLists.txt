@@ -1,18 +1,41 @@
 # solver: the paper's method (background, silhouette, 2D fit, 3D lift, key frames, outputs).
-set(SOLVER_SRCS)
-set(SOLVER_TESTS)
-set(SOLVER_BENCH)
-include(${CMAKE_CURRENT_SOURCE_DIR}/fit2d.cmake)         # Algorithms 1-6
-include(${CMAKE_CURRENT_SOURCE_DIR}/segmentation.cmake)  # frame source, background, silhouette
-include(${CMAKE_CURRENT_SOURCE_DIR}/pipeline.cmake)      # lift, key frames, pipeline, outputs
-
 silmocap_add_library(silmocap_solver
-  SRCS ${SOLVER_SRCS}
+  SRCS
+    # 2D fit (Sec. 3.3, Algorithms 1-6)
+    angle_search.cc
+    contour_analysis.cc
+    fit2d.cc
+    model_drawer.cc
+    similarity.cc
+    # frames, background and silhouette (Sec. 3.2)
+    background.cc
+    frame_source.cc
+    silhouette.cc
+    # 3D lift, key frames, the pipeline and its outputs (Sec. 3.4)
+    interpolation.cc
+    keyframes.cc
+    lift3d.cc
+    library_versions.cc
+    overlay.cc
+    solve_pipeline.cc
   DEPS silmocap_core
-  PRIVATE_DEPS ${OpenCV_LIBS} TBB::tbb nlohmann_json::nlohmann_json Ceres::ceres
+  PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json
 )
-silmocap_add_test(silmocap_solver_test SRCS ${SOLVER_TESTS}
-  DEPS silmocap_solver ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
-if(SOLVER_BENCH)
-  silmocap_add_benchmark(silmocap_solver_bench SRCS ${SOLVER_BENCH} DEPS silmocap_solver ${OpenCV_LIBS})
-endif()
+silmocap_add_test(silmocap_solver_test
+  SRCS
+    angle_search_test.cc
+    background_test.cc
+    contour_analysis_test.cc
+    fit2d_test.cc
+    frame_source_test.cc
+    interpolation_test.cc
+    keyframes_test.cc
+    lift3d_test.cc
+    silhouette_test.cc
+    similarity_test.cc
+  DEPS silmocap_solver ${OpenCV_LIBS} nlohmann_json::nlohmann_json
+)
+silmocap_add_benchmark(silmocap_solver_bench
+  SRCS fit2d_bench.cc segmentation_bench.cc
+  DEPS silmocap_solver ${OpenCV_LIBS}
+)

@@ -1,17 +1,26 @@
 # synth: motion sources (BVH retargeting) and the Embree renderer with ground truth.
-set(SYNTH_SRCS)
-set(SYNTH_TESTS)
-set(SYNTH_BENCH)
-include(${CMAKE_CURRENT_SOURCE_DIR}/motion.cmake)  # BVH retargeting, joint maps, resampling
-include(${CMAKE_CURRENT_SOURCE_DIR}/render.cmake)  # Embree renderer, ground truth
-
 silmocap_add_library(silmocap_synth
-  SRCS ${SYNTH_SRCS}
+  SRCS
+    background_texture.cc
+    camera_rig.cc
+    embree_scene.cc
+    ground_truth.cc
+    joint_map.cc
+    library_versions.cc
+    motion_source.cc
+    render_clip.cc
+    render_frame.cc
+    render_sequence.cc
+    shading.cc
   DEPS silmocap_core
-  PRIVATE_DEPS embree OpenImageIO::OpenImageIO TBB::tbb nlohmann_json::nlohmann_json
+  PRIVATE_DEPS embree OpenImageIO::OpenImageIO TBB::tbb nlohmann_json::nlohmann_json yaml-cpp
 )
-silmocap_add_test(silmocap_synth_test SRCS ${SYNTH_TESTS}
-  DEPS silmocap_synth nlohmann_json::nlohmann_json ${OpenCV_LIBS})
-if(SYNTH_BENCH)
-  silmocap_add_benchmark(silmocap_synth_bench SRCS ${SYNTH_BENCH} DEPS silmocap_synth)
-endif()
+silmocap_add_test(silmocap_synth_test
+  SRCS
+    embree_scene_test.cc
+    motion_source_test.cc
+    render_frame_test.cc
+    render_sequence_test.cc
+  DEPS silmocap_synth nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+)
+silmocap_add_benchmark(silmocap_synth_bench SRCS render_bench.cc DEPS silmocap_synth)
