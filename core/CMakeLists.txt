@@ -8,6 +8,7 @@ silmocap_add_library(silmocap_core
     frame_records.cc
     image_io.cc
     library_versions.cc
+    option_table.cc
     orientation.cc
     pose.cc
     progress.cc

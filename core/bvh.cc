@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/text_parse.h"
+
 namespace silmocap {
 namespace {
 
@@ -106,22 +108,10 @@ class Lexer {
   bool has_pending_ = false;
 };
 
-// Parses a whole word as a finite double (from_chars: locale-independent and fast). A leading
-// '+' and a bare leading '.' (".0083333", as CMU writes the frame time) are accepted.
-bool ParseDouble(std::string_view s, double* out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  const char* end = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), end, *out);
-  return ec == std::errc() && ptr == end && std::isfinite(*out);
-}
-
-bool ParseInt(std::string_view s, long* out) {
-  if (s.empty()) return false;
-  const char* end = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), end, *out);
-  return ec == std::errc() && ptr == end;
-}
+// Whole words as numbers (core/text_parse.h: locale-independent; a leading '+' and a bare leading
+// '.', as in CMU's ".0083333" frame time, are accepted).
+bool ParseDouble(std::string_view s, double* out) { return ParseFiniteDouble(s, out); }
+bool ParseInt(std::string_view s, long* out) { return ParseInteger(s, out); }
 
 Status ReadVector(Lexer& lex, const char* what, glm::dvec3* v) {
   for (int i = 0; i < 3; ++i) {

@@ -7,7 +7,6 @@ silmocap_add_library(silmocap_experiments
     gate.cc
     report.cc
     run_experiment.cc
-    solver_keys.cc
     sweep.cc
     taylor_baseline.cc
   DEPS silmocap_core silmocap_synth silmocap_solver silmocap_eval
@@ -32,7 +31,7 @@ target_link_libraries(silmocap PRIVATE silmocap_commands CLI11::CLI11 silmocap_w
 set_target_properties(silmocap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 silmocap_add_test(silmocap_experiments_test
-  SRCS config_test.cc solver_keys_test.cc
+  SRCS config_test.cc option_tables_test.cc
   DEPS silmocap_experiments yaml-cpp nlohmann_json::nlohmann_json
 )
 silmocap_add_benchmark(pipeline_bench

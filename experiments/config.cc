@@ -1,273 +1,100 @@
 #include "experiments/config.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <functional>
-#include <limits>
-#include <map>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
-#include "core/camera.h"
 #include "core/frame_records.h"
+#include "core/option_table.h"
 #include "core/text_parse.h"
 #include "experiments/build_info.h"
-#include "experiments/solver_keys.h"
-#include "synth/motion_source.h"
 
 namespace silmocap {
 namespace {
 
-// ---- Scalar parsing: every failure says what was expected (the caller adds key and value). ----
-
-Status ParseDouble(const std::string& text, double* out) {
-  if (!ParseFiniteDouble(text, out)) return InvalidArgument("expected a finite number");
-  return Status::Ok();
-}
-
-Status ParseInt(const std::string& text, int* out) {
-  if (!ParseInteger(text, out)) return InvalidArgument("expected a 32-bit integer");
-  return Status::Ok();
-}
-
-Status ParseBool(const std::string& text, bool* out) {
-  if (!ParseBoolean(text, out)) return InvalidArgument("expected true or false");
-  return Status::Ok();
-}
-
-std::string FormatDouble(double v) { return fmt::format("{}", v); }
-
-// ---- The key registry: one row per config key, in canonical (resolved-file) order. ----
-
-struct KeyDef {
-  const char* key;
-  std::function<std::string(const ExperimentConfig&)> get;
-  // Returns the violated constraint (without key and value) on error.
-  std::function<Status(ExperimentConfig*, const std::string&)> set;
-};
-
-Status RequireRange(bool ok, const char* constraint) {
-  return ok ? Status::Ok() : InvalidArgument("{}", constraint);
-}
-
-KeyDef DoubleKey(const char* key,
-                 std::function<double&(ExperimentConfig*)> ref,
-                 std::function<double(const ExperimentConfig&)> read,
-                 std::function<bool(double)> valid,
-                 const char* constraint) {
-  return KeyDef{key,
-                [read](const ExperimentConfig& c) { return FormatDouble(read(c)); },
-                [ref, valid, constraint](ExperimentConfig* c, const std::string& text) {
-                  double v = 0;
-                  SILMOCAP_RETURN_IF_ERROR(ParseDouble(text, &v));
-                  SILMOCAP_RETURN_IF_ERROR(RequireRange(valid(v), constraint));
-                  ref(c) = v;
-                  return Status::Ok();
-                }};
-}
-
-// Shorthand for a double member reached through an accessor lambda.
-#define SILMOCAP_DOUBLE_KEY(NAME, EXPR, VALID, CONSTRAINT)    \
-  DoubleKey(                                                  \
-      NAME,                                                   \
-      [](ExperimentConfig* c) -> double& { return c->EXPR; }, \
-      [](const ExperimentConfig& c) { return c.EXPR; },       \
-      [](double v) { return VALID; },                         \
-      CONSTRAINT)
-
-KeyDef IntKey(const char* key,
-              std::function<int&(ExperimentConfig*)> ref,
-              std::function<int(const ExperimentConfig&)> read,
-              std::function<bool(int)> valid,
-              const char* constraint) {
-  return KeyDef{key,
-                [read](const ExperimentConfig& c) { return fmt::format("{}", read(c)); },
-                [ref, valid, constraint](ExperimentConfig* c, const std::string& text) {
-                  int v = 0;
-                  SILMOCAP_RETURN_IF_ERROR(ParseInt(text, &v));
-                  SILMOCAP_RETURN_IF_ERROR(RequireRange(valid(v), constraint));
-                  ref(c) = v;
-                  return Status::Ok();
-                }};
-}
-
-KeyDef SeedKey(const char* key,
-               std::function<uint64_t&(ExperimentConfig*)> ref,
-               std::function<uint64_t(const ExperimentConfig&)> read) {
-  return KeyDef{key,
-                [read](const ExperimentConfig& c) { return fmt::format("{}", read(c)); },
-                [ref](ExperimentConfig* c, const std::string& text) {
-                  long long v = 0;
-                  if (!ParseInteger(text, &v)) return InvalidArgument("expected an integer");
-                  SILMOCAP_RETURN_IF_ERROR(RequireRange(v >= 0, "must be an integer >= 0"));
-                  ref(c) = static_cast<uint64_t>(v);
-                  return Status::Ok();
-                }};
-}
-
-const std::vector<KeyDef>& Registry() {
-  static const std::vector<KeyDef> keys = [] {
-    std::vector<KeyDef> k;
-    k.push_back({"name",
-                 [](const ExperimentConfig& c) { return c.name; },
-                 [](ExperimentConfig* c, const std::string& v) {
-                   SILMOCAP_RETURN_IF_ERROR(RequireRange(!v.empty(), "must not be empty"));
-                   c->name = v;
-                   return Status::Ok();
-                 }});
-    k.push_back({"motion.path",
-                 [](const ExperimentConfig& c) { return c.render.motion.path; },
-                 [](ExperimentConfig* c, const std::string& v) {
-                   SILMOCAP_RETURN_IF_ERROR(RequireRange(!v.empty(), "must name a BVH file"));
-                   c->render.motion.path = v;
-                   return Status::Ok();
-                 }});
-    k.push_back({"motion.frames",
-                 [](const ExperimentConfig& c) {
-                   const MotionOptions& m = c.render.motion;
-                   return m.end < 0 ? fmt::format("{}::{}", m.start, m.step)
-                                    : fmt::format("{}:{}:{}", m.start, m.end, m.step);
-                 },
-                 [](ExperimentConfig* c, const std::string& v) {
-                   MotionOptions& m = c->render.motion;
-                   return ParseFrameRange(v, &m.start, &m.end, &m.step);
-                 }});
-    k.push_back(SILMOCAP_DOUBLE_KEY("motion.fps",
-                                    render.motion.fps,
-                                    v >= 0.0 && v <= 1000.0,
-                                    "must be in [0, 1000] (0 = the clip's own rate)"));
-    k.push_back({"motion.joint_map",
-                 [](const ExperimentConfig& c) { return c.render.motion.joint_map; },
-                 [](ExperimentConfig* c, const std::string& v) {
-                   SILMOCAP_RETURN_IF_ERROR(
-                       RequireRange(!v.empty(), "must be auto, cmu, secondlife or a mapping file"));
-                   c->render.motion.joint_map = v;
-                   return Status::Ok();
-                 }});
-    k.push_back({"render.camera",
-                 [](const ExperimentConfig& c) {
-                   return std::string(CameraTypeName(c.render.camera.type));
-                 },
-                 [](ExperimentConfig* c, const std::string& v) {
-                   StatusOr<CameraType> t = ParseCameraType(v);
-                   if (!t.ok()) return InvalidArgument("must be orthographic or perspective");
-                   c->render.camera.type = *t;
-                   return Status::Ok();
-                 }});
-    k.push_back(SILMOCAP_DOUBLE_KEY("render.azimuth_deg",
-                                    render.camera.azimuth_deg,
-                                    v >= -360.0 && v <= 360.0,
-                                    "must be in [-360, 360]"));
-    k.push_back(SILMOCAP_DOUBLE_KEY(
-        "render.distance_m", render.camera.distance_m, v > 0.5, "must be > 0.5"));
-    k.push_back(SILMOCAP_DOUBLE_KEY(
-        "render.fill", render.camera.fill, v > 0.0 && v <= 1.0, "must be in (0, 1]"));
-    k.push_back({"render.background",
-                 [](const ExperimentConfig& c) { return c.render.background; },
-                 [](ExperimentConfig* c, const std::string& v) {
-                   c->render.background = v;
-                   return Status::Ok();
-                 }});
-    k.push_back({"render.size",
-                 [](const ExperimentConfig& c) {
-                   return fmt::format("{}x{}", c.render.camera.width_px, c.render.camera.height_px);
-                 },
-                 [](ExperimentConfig* c, const std::string& v) {
-                   const size_t x = v.find('x');
-                   int w = 0, h = 0;
-                   if (x == std::string::npos || !ParseInt(v.substr(0, x), &w).ok() ||
-                       !ParseInt(v.substr(x + 1), &h).ok()) {
-                     return InvalidArgument("expected WIDTHxHEIGHT, e.g. 640x480");
-                   }
-                   SILMOCAP_RETURN_IF_ERROR(
-                       RequireRange(w >= 32 && w <= 8192 && h >= 32 && h <= 8192,
-                                    "width and height must be in [32, 8192]"));
-                   c->render.camera.width_px = w;
-                   c->render.camera.height_px = h;
-                   return Status::Ok();
-                 }});
-    k.push_back(SILMOCAP_DOUBLE_KEY("render.noise",
-                                    render.noise_sigma,
-                                    v >= 0.0 && v <= 128.0,
-                                    "must be in [0, 128] (8-bit levels)"));
-    k.push_back(
-        {"render.shadow",
-         [](const ExperimentConfig& c) { return std::string(c.render.shadow ? "true" : "false"); },
-         [](ExperimentConfig* c, const std::string& v) {
-           return ParseBool(v, &c->render.shadow);
-         }});
-    k.push_back(SILMOCAP_DOUBLE_KEY(
-        "render.flicker", render.flicker, v >= 0.0 && v <= 0.5, "must be in [0, 0.5]"));
-    k.push_back(IntKey(
-        "render.supersampling",
-        [](ExperimentConfig* c) -> int& { return c->render.supersampling; },
-        [](const ExperimentConfig& c) { return c.render.supersampling; },
-        [](int v) { return v >= 1 && v <= 4; },
-        "must be in [1, 4]"));
-    k.push_back(SeedKey(
-        "render.seed",
-        [](ExperimentConfig* c) -> uint64_t& { return c->render.seed; },
-        [](const ExperimentConfig& c) { return c.render.seed; }));
-    k.push_back(SILMOCAP_DOUBLE_KEY("body.height_m",
-                                    render.body_height_m,
-                                    v >= 0.5 && v <= 2.5,
-                                    "must be in [0.5, 2.5] (metres)"));
-    k.push_back(SILMOCAP_DOUBLE_KEY(
-        "body.perturb", render.body_perturb, v >= 0.0 && v < 0.5, "must be in [0, 0.5)"));
-    k.push_back({"keyframes",
-                 [](const ExperimentConfig& c) { return c.keyframes; },
-                 [](ExperimentConfig* c, const std::string& v) {
-                   StatusOr<KeyframeOptions> parsed = ParseKeyframeSpec(v);
-                   if (!parsed.ok()) {
-                     return InvalidArgument("{} (expected every:K, list:A,B,... or auto[:W])",
-                                            parsed.status().message());
-                   }
-                   c->keyframes = KeyframeSpecString(*parsed);
-                   return Status::Ok();
-                 }});
-    k.push_back(SILMOCAP_DOUBLE_KEY("user.click_noise_px",
-                                    user.click_noise_px,
-                                    v >= 0.0 && v <= 100.0,
-                                    "must be in [0, 100] (pixels)"));
-    k.push_back(SILMOCAP_DOUBLE_KEY("user.occlusion_tolerance",
-                                    user.occlusion_tolerance,
-                                    v > 0.0 && v <= 10.0,
-                                    "must be in (0, 10] (fraction of the segment length)"));
-    k.push_back(SILMOCAP_DOUBLE_KEY("user.foreshortening_threshold",
-                                    user.foreshortening_threshold,
-                                    v > 0.0 && v <= 1.0,
-                                    "must be in (0, 1]"));
-    k.push_back(SeedKey(
-        "user.seed",
-        [](ExperimentConfig* c) -> uint64_t& { return c->user.seed; },
-        [](const ExperimentConfig& c) { return c.user.seed; }));
-    return k;
+const OptionTable<ExperimentUserOptions>& UserOptionsTable() {
+  static const auto* table = [] {
+    using O = ExperimentUserOptions;
+    auto* t = new OptionTable<O>("user");
+    t->Double("click_noise_px",
+              &O::click_noise_px,
+              InRange(0, 100),
+              "Gaussian sigma of a simulated click (pixels)");
+    t->Double("occlusion_tolerance",
+              &O::occlusion_tolerance,
+              InRangeOpenMin(0, 10),
+              "a joint further off than this fraction of its segment's length is corrected");
+    t->Double("foreshortening_threshold",
+              &O::foreshortening_threshold,
+              InRangeOpenMin(0, 1),
+              "a segment foreshortened below this projected/true ratio needs a direction");
+    t->Integer(
+        "seed", &O::seed, InRange(0, 9007199254740992.0), "seed of the simulated clicks' noise");
+    return t;
   }();
-  return keys;
+  return *table;
 }
 
-const KeyDef* FindKey(const std::string& key) {
-  for (const KeyDef& d : Registry()) {
-    if (key == d.key) return &d;
-  }
-  return nullptr;
+// paper.ours / paper.taylor: optional counts, listed only when given.
+void AddPaperCount(OptionTable<PaperReference>* t,
+                   const char* name,
+                   std::optional<int> PaperReference::*member,
+                   const char* help) {
+  t->Custom(
+       name,
+       {OptionTable<PaperReference>::Offset(member)},
+       "integer",
+       help,
+       [member](PaperReference& p, const std::string& text) {
+         int v = 0;
+         if (!ParseInteger(text, &v)) return InvalidArgument("expected an integer");
+         p.*member = v;
+         return Status::Ok();
+       },
+       [member](const PaperReference& p) {
+         return (p.*member).has_value() ? fmt::format("{}", *(p.*member)) : std::string();
+       },
+       [member](const PaperReference& p) {
+         if (!(p.*member).has_value()) return Status::Ok();
+         return InRange(0, 1e6).Contains(*(p.*member)) ? Status::Ok()
+                                                       : InvalidArgument("must be in [0, 1e6]");
+       })
+      .present = [member](const PaperReference& p) { return (p.*member).has_value(); };
 }
 
-constexpr const char* kSolverPrefix = "solver.";
-constexpr const char* kPaperPrefix = "paper.";
+const OptionTable<PaperReference>& PaperReferenceTable() {
+  static const auto* table = [] {
+    auto* t = new OptionTable<PaperReference>("paper");
+    AddPaperCount(t, "ours", &PaperReference::ours, "the paper's input count for its method");
+    AddPaperCount(t, "taylor", &PaperReference::taylor, "the paper's count for Taylor's method");
+    return t;
+  }();
+  return *table;
+}
+
+constexpr const char* kRenderPrefixes[] = {"motion.", "render.", "body."};
 
 bool StartsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
-// Applies a YAML document's mapping recursively. `where` is the file name for messages.
+// Applies a YAML mapping recursively. `where` is the file name for messages.
 Status ApplyNode(ExperimentConfig* config,
                  const YAML::Node& node,
                  const std::string& prefix,
                  const std::string& where) {
+  std::vector<std::pair<std::string, int>> seen;  // keys of this mapping and their lines
   for (auto it = node.begin(); it != node.end(); ++it) {
     const int line = it->first.Mark().line + 1;
     const std::string name = it->first.as<std::string>();
     const std::string key = prefix.empty() ? name : prefix + "." + name;
+    for (const auto& [other, other_line] : seen) {
+      if (other == name) {
+        return InvalidArgument(
+            "{}:{}: {}: duplicate key (first given on line {})", where, line, key, other_line);
+      }
+    }
+    seen.emplace_back(name, line);
     if (prefix.empty() && name == "provenance") continue;  // written by WriteResolvedConfig
     const YAML::Node value = it->second;  // a handle copy; a reference would dangle
     if (value.IsMap()) {
@@ -276,9 +103,9 @@ Status ApplyNode(ExperimentConfig* config,
     }
     if (!value.IsScalar()) {
       // Either a known key given a list/null, or an unknown key: say which.
-      const bool known = FindKey(key) != nullptr || StartsWith(key, kSolverPrefix) ||
-                         StartsWith(key, kPaperPrefix);
-      if (!known) return InvalidArgument("{}:{}: {}: unknown key", where, line, key);
+      if (ExperimentConfigTable().Find(key) == nullptr) {
+        return InvalidArgument("{}:{}: {}: unknown key", where, line, key);
+      }
       return InvalidArgument("{}:{}: {}: expected a single value (scalar), got {}",
                              where,
                              line,
@@ -289,16 +116,6 @@ Status ApplyNode(ExperimentConfig* config,
     if (!s.ok()) return Status(s.code(), fmt::format("{}:{}: {}", where, line, s.message()));
   }
   return Status::Ok();
-}
-
-// Solver keys (everything under solver.), as the solver's own key table reports them.
-std::vector<std::pair<std::string, std::string>> SolverValues(const SolverOptions& options) {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& [key, value] : ListSolverOptions(options)) {
-    out.emplace_back(StartsWith(key, kSolverPrefix) ? key : std::string(kSolverPrefix) + key,
-                     value);
-  }
-  return out;
 }
 
 // A small ordered tree of dotted keys, so the emitted YAML keeps the registry's canonical order
@@ -349,41 +166,50 @@ std::string EmitNested(const std::vector<std::pair<std::string, std::string>>& v
 
 }  // namespace
 
+const OptionTable<ExperimentConfig>& ExperimentConfigTable() {
+  static const auto* table = [] {
+    using C = ExperimentConfig;
+    auto* t = new OptionTable<C>("");
+    t->Text("name", &C::name, "experiment name (tables and folders)", "must not be empty");
+    t->Nest(&C::render, RenderOptionsTable());
+    t->Custom(
+        "keyframes",
+        {OptionTable<C>::Offset(&C::keyframes)},
+        "every:K | list:A,B,... | auto[:W]",
+        "which frames are reconstructed (the frames between are interpolated)",
+        [](C& c, const std::string& text) {
+          StatusOr<KeyframeOptions> parsed = ParseKeyframeSpec(text);
+          if (!parsed.ok()) {
+            return InvalidArgument("{} (expected every:K, list:A,B,... or auto[:W])",
+                                   parsed.status().message());
+          }
+          c.keyframes = *parsed;
+          return Status::Ok();
+        },
+        [](const C& c) { return KeyframeSpecString(c.keyframes); },
+        [](const C& c) { return c.keyframes.Validate(); });
+    t->Nest(&C::user, UserOptionsTable());
+    t->Nest(&C::solver, SolverOptionsTable());
+    t->Nest(&C::paper, PaperReferenceTable());
+    return t;
+  }();
+  return *table;
+}
+
+Status ExperimentConfig::Validate() const { return ExperimentConfigTable().Validate(*this); }
+
 Status SetConfigValue(ExperimentConfig* config, const std::string& key, const std::string& value) {
-  if (StartsWith(key, kSolverPrefix)) {
-    // The solver's key table names the key, the value and the constraint itself.
-    return SetSolverOption(&config->solver, key, value);
-  }
-  if (key == "paper.ours" || key == "paper.taylor") {
-    int v = 0;
-    Status s = ParseInt(value, &v);
-    if (s.ok() && v < 0) s = InvalidArgument("must be an integer >= 0");
-    if (!s.ok()) return InvalidArgument("{} = {}: {}", key, value, s.message());
-    (key == "paper.ours" ? config->paper.ours : config->paper.taylor) = v;
-    return Status::Ok();
-  }
-  const KeyDef* def = FindKey(key);
-  if (def == nullptr) return InvalidArgument("{}: unknown key", key);
-  Status s = def->set(config, value);
-  if (!s.ok()) return Status(s.code(), fmt::format("{} = {}: {}", key, value, s.message()));
-  return Status::Ok();
+  return ExperimentConfigTable().Set(config, key, value);
 }
 
 std::vector<std::pair<std::string, std::string>> ListConfigValues(const ExperimentConfig& config) {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const KeyDef& d : Registry()) out.emplace_back(d.key, d.get(config));
-  for (auto& kv : SolverValues(config.solver)) out.push_back(std::move(kv));
-  if (config.paper.ours) out.emplace_back("paper.ours", fmt::format("{}", *config.paper.ours));
-  if (config.paper.taylor)
-    out.emplace_back("paper.taylor", fmt::format("{}", *config.paper.taylor));
-  return out;
+  return ExperimentConfigTable().List(config);
 }
 
 StatusOr<std::string> GetConfigValue(const ExperimentConfig& config, const std::string& key) {
-  for (const auto& [k, v] : ListConfigValues(config)) {
-    if (k == key) return v;
-  }
-  return NotFound("{}: unknown key", key);
+  const auto* entry = ExperimentConfigTable().Find(key);
+  if (entry == nullptr) return NotFound("{}: unknown key", key);
+  return entry->print(config);
 }
 
 StatusOr<ExperimentConfig> LoadConfigString(const std::string& text, const std::string& where) {
@@ -404,9 +230,7 @@ StatusOr<ExperimentConfig> LoadConfigString(const std::string& text, const std::
   } catch (const YAML::Exception& e) {
     return DataLoss("{}:{}: {}", where, e.mark.line + 1, e.msg);
   }
-  Status s = config.render.Validate();
-  if (!s.ok()) return s.WithContext(where);
-  s = config.solver.Validate();
+  Status s = config.Validate();
   if (!s.ok()) return s.WithContext(where);
   return config;
 }
@@ -424,11 +248,15 @@ Status ApplyOverride(ExperimentConfig* config, const std::string& key_equals_val
   }
   const std::string key = key_equals_value.substr(0, eq);
   const std::string value = key_equals_value.substr(eq + 1);
-  Status s = SetConfigValue(config, key, value);
+  if (value.find_first_not_of(" \t") == std::string::npos) {
+    return InvalidArgument("--set {}: expected a value after '='", key_equals_value);
+  }
+  ExperimentConfig candidate = *config;
+  Status s = SetConfigValue(&candidate, key, value);
+  // Cross-field constraints apply to the result of the override.
+  if (s.ok()) s = candidate.Validate();
   if (!s.ok()) return s.WithContext("--set " + key_equals_value);
-  // Cross-field constraints (e.g. the solver's own Validate) apply to the result of the override.
-  s = config->solver.Validate();
-  if (!s.ok()) return s.WithContext("--set " + key_equals_value);
+  *config = std::move(candidate);
   return Status::Ok();
 }
 
@@ -450,13 +278,15 @@ std::string HashText(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
-std::string ConfigHash(const ExperimentConfig& config) { return HashText(ConfigToYaml(config)); }
+std::string ConfigHash(const ExperimentConfig& config) {
+  return HashText(EmitNested(ExperimentConfigTable().List(config, /*hashed_only=*/true)));
+}
 
 std::string RenderHash(const ExperimentConfig& config) {
   std::string text;
-  for (const auto& [k, v] : ListConfigValues(config)) {
-    if (StartsWith(k, "motion.") || StartsWith(k, "render.") || StartsWith(k, "body.")) {
-      text += k + "=" + v + "\n";
+  for (const auto& [k, v] : ExperimentConfigTable().List(config, /*hashed_only=*/true)) {
+    for (const char* prefix : kRenderPrefixes) {
+      if (StartsWith(k, prefix)) text += k + "=" + v + "\n";
     }
   }
   return HashText(text);

@@ -1,4 +1,4 @@
-// Experiment configuration (issue 4 part 4): one YAML file names the clip, the render, the body,
+// Experiment configuration: one YAML file names the clip, the render, the body,
 // the key-frame policy, the simulated user and every solver option. Keys are dotted paths
 // (`render.size`, `solver.fit2d.angle_divisions`); unknown keys, wrong types and out-of-range
 // values are errors naming file:line, key, value and the violated constraint (pbrt-v4 style:
@@ -21,22 +21,26 @@
 #include <vector>
 
 #include "core/status.h"
+#include "solver/keyframes.h"
 #include "solver/solve_pipeline.h"
 #include "synth/render_sequence.h"
 
 namespace silmocap {
 
-// The simulated user (eval/simulated_user.h) and the Taylor-style baseline's clicks.
+template <typename T>
+class OptionTable;
+
+// The simulated user (eval/simulated_user.h) and the Taylor-style baseline's clicks (user.*).
 struct ExperimentUserOptions {
-  double click_noise_px = 2.0;             // Gaussian sigma of a simulated click (px), >= 0
+  double click_noise_px = 2.0;             // Gaussian sigma of a simulated click (px), [0, 100]
   double occlusion_tolerance = 0.1;        // joint correction when the automatic joint is further
-                                           // than this fraction of the segment length, > 0
+                                           // than this fraction of the segment length, (0, 10]
   double foreshortening_threshold = 0.95;  // direction needed below this projected/true ratio,
                                            // (0, 1]
   uint64_t seed = 1;                       // click-noise generator seed
 };
 
-// The paper's published input counts for the experiment this config mirrors (Sec. 4).
+// The paper's published input counts for the experiment this config mirrors (Sec. 4; paper.*).
 struct PaperReference {
   std::optional<int> ours;
   std::optional<int> taylor;
@@ -46,26 +50,34 @@ struct ExperimentConfig {
   std::string name = "experiment";
   // motion.*, render.*, body.*: what the renderer gets (synth/render_sequence.h).
   RenderOptions render;
-  // `keyframes`: "every:K" | "list:A,B,..." | "auto" | "auto:W" (solver/keyframes.h).
-  std::string keyframes = "every:5";
+  // `keyframes`: "every:K" | "list:A,B,..." | "auto" | "auto:W" (solver/keyframes.h). The only
+  // place key frames are chosen (there is no solver.keyframes).
+  KeyframeOptions keyframes;
   ExperimentUserOptions user;
-  // solver.*: delegated to experiments/solver_keys.h.
+  // solver.*: SolverOptionsTable().
   SolverOptions solver;
   PaperReference paper;
+  // Every key's range and every cross-field constraint (ExperimentConfigTable()).
+  Status Validate() const;
 };
 
+// Every config key, in canonical order (core/option_table.h): name, motion.*, render.*, body.*,
+// keyframes, user.*, solver.*, paper.*.
+const OptionTable<ExperimentConfig>& ExperimentConfigTable();
+
 // Loads a config file onto the defaults. `provenance:` (written by WriteResolvedConfig) is
-// accepted and ignored, so a resolved config can be run again.
+// accepted and ignored, so a resolved config can be run again. Errors name file:line and key:
+//   "t.yaml:4: render.nosie: unknown key", "t.yaml:2: render.noise = 110: must be in [0, 100]".
 StatusOr<ExperimentConfig> LoadConfigFile(const std::string& path);
 StatusOr<ExperimentConfig> LoadConfigString(const std::string& text, const std::string& where);
 
 // Applies one `key=value` override (the CLI's --set), with the same validation as a file; errors
-// start with "--set key=value:".
+// start with "--set key=value:". The value must not be empty.
 Status ApplyOverride(ExperimentConfig* config, const std::string& key_equals_value);
 Status ApplyOverrides(ExperimentConfig* config, const std::vector<std::string>& overrides);
 
-// Sets one dotted key from its YAML scalar text. Errors: "key = value: constraint" or
-// "key: unknown key".
+// Sets one dotted key from its YAML scalar text (range-checked; cross-field constraints are left
+// to Validate). Errors: "key = value: constraint" or "key: unknown key".
 Status SetConfigValue(ExperimentConfig* config, const std::string& key, const std::string& value);
 
 // Every key with its current value as text, in canonical order (what the resolved YAML holds).
@@ -75,7 +87,8 @@ StatusOr<std::string> GetConfigValue(const ExperimentConfig& config, const std::
 
 // The resolved config as YAML (nested maps, canonical key order) without provenance.
 std::string ConfigToYaml(const ExperimentConfig& config);
-// Stable 16-hex-digit hash of ConfigToYaml (FNV-1a 64).
+// Stable 16-hex-digit hash (FNV-1a 64) of every hashed key's value (options that cannot change
+// results, such as thread counts, are left out).
 std::string ConfigHash(const ExperimentConfig& config);
 // Hash of the render-relevant part only (motion.*, render.*, body.*): the render cache key.
 std::string RenderHash(const ExperimentConfig& config);

@@ -1,8 +1,11 @@
 #include "experiments/config.h"
 
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "experiments/sweep.h"
 
 namespace silmocap {
 namespace {
@@ -107,7 +110,7 @@ TEST(ExperimentConfig, OverridesApplyAndValidate) {
   Status s = ApplyOverride(&*c, "render.noise=-1");
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("--set render.noise=-1"), std::string::npos) << s.message();
-  EXPECT_NE(s.message().find("[0, 128]"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("[0, 100]"), std::string::npos) << s.message();
   s = ApplyOverride(&*c, "render.nope=1");
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("render.nope: unknown key"), std::string::npos) << s.message();
@@ -140,17 +143,62 @@ TEST(ExperimentConfig, HashChangesWithAnyValueButRenderHashOnlyWithRenderKeys) {
   EXPECT_NE(RenderHash(d), RenderHash(*c));
 }
 
+TEST(ExperimentConfig, SolverKeyframesIsRejectedNamingTheTopLevelKey) {
+  StatusOr<ExperimentConfig> c =
+      LoadConfigString("keyframes: \"every:4\"\nsolver:\n  keyframes: \"every:2\"\n", "k.yaml");
+  ASSERT_FALSE(c.ok());
+  const std::string& m = c.status().message();
+  EXPECT_NE(m.find("k.yaml:3: solver.keyframes"), std::string::npos) << m;
+  EXPECT_NE(m.find("top-level `keyframes`"), std::string::npos) << m;
+  ExperimentConfig d;
+  EXPECT_FALSE(ApplyOverride(&d, "solver.keyframes=every:2").ok());
+}
+
+TEST(ExperimentConfig, DuplicateKeyNamesBothLines) {
+  StatusOr<ExperimentConfig> c =
+      LoadConfigString("render:\n  noise: 1\n  size: 320x240\n  noise: 2\n", "d.yaml");
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(
+      c.status().message().find("d.yaml:4: render.noise: duplicate key (first given on line 2)"),
+      std::string::npos)
+      << c.status().message();
+}
+
+TEST(ExperimentConfig, EmptyOverrideValueIsAnError) {
+  ExperimentConfig c;
+  Status s = ApplyOverride(&c, "name= ");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("expected a value"), std::string::npos) << s.message();
+}
+
+// Every YAML file the repository ships under experiments/ and results/golden/ loads: experiment
+// configs as configs, and the sweep specs (experiments/sweeps/) as sweeps, whose every point is
+// then resolved against its base configs.
 TEST(ExperimentConfig, ShippedConfigsLoad) {
-  for (const char* name : {"paper_walk",
-                           "paper_dance",
-                           "walk_perspective",
-                           "walk_noise",
-                           "walk_perturbed",
-                           "walk_mog2"}) {
-    StatusOr<ExperimentConfig> c =
-        LoadConfigFile(std::string(SILMOCAP_SOURCE_DIR) + "/experiments/" + name + ".yaml");
-    EXPECT_TRUE(c.ok()) << name << ": " << c.status().message();
+  int configs = 0;
+  int sweeps = 0;
+  for (const char* dir : {"/experiments", "/results/golden"}) {
+    for (const auto& entry :
+         std::filesystem::recursive_directory_iterator(std::string(SILMOCAP_SOURCE_DIR) + dir)) {
+      if (entry.path().extension() != ".yaml") continue;
+      if (entry.path().parent_path().filename() == "sweeps") {
+        StatusOr<SweepSpec> spec = LoadSweepFile(entry.path().string());
+        ASSERT_TRUE(spec.ok()) << entry.path() << ": " << spec.status().message();
+        const std::filesystem::path plan_dir =
+            std::filesystem::temp_directory_path() / ("silmocap_sweep_plan_" + spec->name);
+        StatusOr<std::vector<SweepRunPlan>> plan = PlanSweep(*spec, plan_dir.string());
+        EXPECT_TRUE(plan.ok()) << entry.path() << ": " << plan.status().message();
+        std::filesystem::remove_all(plan_dir);
+        ++sweeps;
+        continue;
+      }
+      StatusOr<ExperimentConfig> c = LoadConfigFile(entry.path().string());
+      EXPECT_TRUE(c.ok()) << entry.path() << ": " << c.status().message();
+      ++configs;
+    }
   }
+  EXPECT_GE(configs, 9);  // 6 experiments and 3 gate configs today
+  EXPECT_GE(sweeps, 5);
 }
 
 }  // namespace

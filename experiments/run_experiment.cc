@@ -135,17 +135,19 @@ StatusOr<std::string> EnsureRender(const ExperimentConfig& config,
   const fs::path tmp = root / fmt::format("{}.tmp.{}", final_dir.filename().string(), getpid());
   fs::remove_all(tmp, ec);
   RenderOptions render = config.render;
-  render.provenance = Provenance();
   render.motion.path = ResolveDataPath(render.motion.path, source);
   if (!render.background.empty() && render.background != "procedural") {
     render.background = ResolveDataPath(render.background, source);
   }
   std::unique_ptr<Progress> bar;
   if (show_progress) bar = std::make_unique<Progress>("render " + config.name, 0);
-  StatusOr<RenderSummary> rendered =
-      RenderSequence(render, tmp.string(), [&bar](int done, int /*total*/) {
+  StatusOr<RenderSummary> rendered = RenderSequence(
+      render,
+      tmp.string(),
+      [&bar](int done, int /*total*/) {
         if (bar) bar->Update(done);
-      });
+      },
+      Provenance());
   if (bar) bar->Finish();
   if (!rendered.ok()) {
     fs::remove_all(tmp, ec);
@@ -164,8 +166,7 @@ StatusOr<std::string> EnsureRender(const ExperimentConfig& config,
 
 StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
-  SILMOCAP_RETURN_IF_ERROR(config.render.Validate());
-  SILMOCAP_RETURN_IF_ERROR(config.solver.Validate());
+  SILMOCAP_RETURN_IF_ERROR(config.Validate());
   const std::string source = SourceOr(options.source_dir);
   const auto start = std::chrono::steady_clock::now();
   std::error_code ec;
@@ -184,10 +185,7 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
   // The body the renderer drew: the truth the metrics measure against.
   const BodyDimensions true_body = RenderBody(config.render);
 
-  // The solver's options with the config's key-frame policy.
-  SolverOptions solver = config.solver;
-  SILMOCAP_ASSIGN_OR_RETURN(solver.keyframes, ParseKeyframeSpec(config.keyframes));
-  SILMOCAP_RETURN_IF_ERROR(solver.Validate());
+  const SolverOptions& solver = config.solver;
 
   // 2D pass once, scoring each silhouette against the true mask as it streams by.
   SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> source_frames,
@@ -234,10 +232,11 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                     frames2d.size(),
                     truth.size());
   }
-  const std::vector<int> keyframe_indices = SelectKeyframes(frames2d, solver.keyframes);
+  const std::vector<int> keyframe_indices = SelectKeyframes(frames2d, config.keyframes);
   if (keyframe_indices.empty()) {
-    return FailedPrecondition(
-        "run {}: no key frame has a performer (keyframes = {})", config.name, config.keyframes);
+    return FailedPrecondition("run {}: no key frame has a performer (keyframes = {})",
+                              config.name,
+                              KeyframeSpecString(config.keyframes));
   }
   std::vector<int> key_frames;
   for (int i : keyframe_indices) key_frames.push_back(frames2d[i].frame);

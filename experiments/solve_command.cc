@@ -1,125 +1,57 @@
-// `silmocap solve INPUT --out DIR ...`: the paper's method on a video or a folder of frames.
-#include <algorithm>
+// `silmocap solve INPUT --out DIR ...`: the paper's method on a video or a folder of frames. Only
+// flag parsing lives here; the solve is solver/solve_video.h.
 #include <cstdio>
-#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
-#include "core/frame_records.h"
 #include "core/progress.h"
-#include "core/user_inputs.h"
+#include "core/text_parse.h"
 #include "experiments/build_info.h"
 #include "experiments/commands.h"
-#include "experiments/solver_keys.h"
-#include "solver/solve_pipeline.h"
+#include "experiments/option_flags.h"
+#include "solver/solve_video.h"
 
 namespace silmocap {
 namespace {
 
 struct SolveArgs {
-  std::string input;
-  std::string out_dir;
-  std::string inputs_file;
+  VideoSolveOptions options;
   std::string keyframes;
+  std::string fps;
   std::vector<std::string> sets;
   bool no_overlays = false;
-  double fps = 0.0;
 };
 
-// The BVH's frame rate: --fps, else the video's own (OpenCV's container value, only used as a
-// rate, never to count frames), else 25 for a folder of frames.
-double ResolveFps(const SolveArgs& args) {
-  if (args.fps > 0.0) return args.fps;
-  if (std::filesystem::is_directory(args.input)) return 25.0;
-  const double fps = VideoFrameRate(args.input);
-  return fps > 0.0 ? fps : 25.0;
-}
-
-Status RunSolve(const SolveArgs& args) {
-  SolverOptions options;
-  if (!args.keyframes.empty())
-    SILMOCAP_RETURN_IF_ERROR(SetSolverOption(&options, "keyframes", args.keyframes));
-  for (const std::string& kv : args.sets) {
-    const size_t eq = kv.find('=');
-    if (eq == std::string::npos) return InvalidArgument("--set '{}': expected key=value", kv);
-    SILMOCAP_RETURN_IF_ERROR(SetSolverOption(&options, kv.substr(0, eq), kv.substr(eq + 1)));
+Status RunSolve(SolveArgs& args) {
+  VideoSolveOptions& o = args.options;
+  if (!args.keyframes.empty()) {
+    StatusOr<KeyframeOptions> k = ParseKeyframeSpec(args.keyframes);
+    if (!k.ok()) return k.status().WithContext("--keyframes " + args.keyframes);
+    o.keyframes = *k;
   }
-  SILMOCAP_RETURN_IF_ERROR(options.Validate());
-  UserInputs inputs;
-  if (!args.inputs_file.empty()) {
-    SILMOCAP_ASSIGN_OR_RETURN(inputs, UserInputs::ReadYaml(args.inputs_file));
+  // Solver keys may be given with or without their "solver." prefix (fit2d.angle_divisions=8).
+  SILMOCAP_RETURN_IF_ERROR(ApplySetFlags(SolverOptionsTable(), args.sets, &o.solver, "solver."));
+  if (!args.fps.empty() && !ParseFiniteDouble(args.fps, &o.fps)) {
+    return InvalidArgument("--fps {}: expected a finite number (frames per second)", args.fps);
   }
-  if (args.fps < 0.0)
-    return InvalidArgument("--fps = {}: must be > 0 (or 0 = automatic)", args.fps);
-  SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> source, FrameSource::Open(args.input));
-  const double fps = ResolveFps(args);
-
-  std::vector<Frame2d> frames;
-  {
-    Progress progress("solve 2D", 0);
-    // The user's orientation statements are the 2D fit's prior (Fit2dOptions::orientation_prior).
-    SILMOCAP_ASSIGN_OR_RETURN(
-        frames,
-        Solve2dSequence(
-            *source, options, [&](int done) { progress.Update(done); }, {}, &inputs));
-    progress.Finish();
-  }
-  std::vector<int> keys = SelectKeyframes(frames, options.keyframes);
-  // The inputs must name frames of this input; a frame where the user placed joints is
-  // reconstructed as a key frame (otherwise those joints would go unused without a word).
-  for (const KeyframeInput& entry : inputs.entries()) {
-    if (entry.frame < 0 || entry.frame >= static_cast<int>(frames.size())) {
-      return OutOfRange("{}: an entry for frame {} is outside the input (frames 0..{})",
-                        args.inputs_file,
-                        entry.frame,
-                        static_cast<int>(frames.size()) - 1);
-    }
-    if (!entry.joints_px.empty() && frames[entry.frame].status == "ok") keys.push_back(entry.frame);
-  }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> solved,
-                            Lift3dSequence(frames, keys, inputs, options));
-  SILMOCAP_RETURN_IF_ERROR(
-      WriteSolveOutputs(*source, frames, solved, options, fps, args.out_dir, !args.no_overlays));
-
-  int no_performer = 0;
-  double fit_ms = 0.0;
-  for (const Frame2d& f : frames) {
-    no_performer += f.status == "no_performer" ? 1 : 0;
-    fit_ms += f.time_ms;
-  }
-  // solve.json: what was run, with which options, from which tree (no timings, so that equal
-  // inputs give a byte-identical file).
-  nlohmann::ordered_json j;
-  j["input"] = args.input;
-  j["inputs_file"] = args.inputs_file;
-  j["user_inputs"] = inputs.CountInputs();
-  j["fps"] = fps;
-  j["frames"] = frames.size();
-  j["no_performer_frames"] = no_performer;
-  j["keyframes"] = keys;
-  nlohmann::ordered_json opts;
-  for (const auto& [k, v] : ListSolverOptions(options)) opts[k] = v;
-  j["options"] = opts;
-  j["git_revision"] = GitRevision(SourceDir());
-  nlohmann::ordered_json libs;
-  for (const auto& [name, version] : LibraryVersions()) libs[name] = version;
-  j["libraries"] = libs;
-  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic(
-      (std::filesystem::path(args.out_dir) / "solve.json").string(), j.dump(2) + "\n"));
+  o.write_overlays = !args.no_overlays;
+  SILMOCAP_RETURN_IF_ERROR(o.Validate());
+  Progress progress("solve 2D", 0);
+  SILMOCAP_ASSIGN_OR_RETURN(
+      const VideoSolveSummary summary,
+      SolveVideo(o, Provenance(), [&progress](int done) { progress.Update(done); }));
+  progress.Finish();
   std::printf(
-      "silmocap solve: %zu frames (%d without performer), %zu key frames, 2D pass %.1f ms/frame -> "
-      "%s\n",
-      frames.size(),
-      no_performer,
-      keys.size(),
-      frames.empty() ? 0.0 : fit_ms / frames.size(),
-      args.out_dir.c_str());
+      "silmocap solve: %d frames (%d without performer), %zu key frames, 2D pass %.1f ms/frame "
+      "-> %s\n",
+      summary.frames,
+      summary.no_performer_frames,
+      summary.keyframes.size(),
+      summary.fit_ms_per_frame,
+      o.out_dir.c_str());
   return Status::Ok();
 }
 
@@ -129,10 +61,11 @@ void AddSolveCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<SolveArgs>();
   auto* cmd = app.add_subcommand(
       "solve", "3D motion from a single-view video or a folder of frames (the paper's method)");
-  cmd->add_option("input", args->input, "video file or folder of frames")->required();
-  cmd->add_option("--out", args->out_dir, "output directory")->required();
-  cmd->add_option("--inputs", args->inputs_file, "user inputs (YAML, see core/user_inputs.h)");
-  cmd->add_option("--keyframes", args->keyframes, "every:K | list:A,B,... | auto[:W]");
+  cmd->add_option("input", args->options.input, "video file or folder of frames")->required();
+  cmd->add_option("--out", args->options.out_dir, "output directory")->required();
+  cmd->add_option(
+      "--inputs", args->options.inputs_file, "user inputs (YAML, see core/user_inputs.h)");
+  cmd->add_option("--keyframes", args->keyframes, "every:K | list:A,B,... | auto[:W] [every:5]");
   cmd->add_option(
       "--set", args->sets, "solver option key=value (repeatable), e.g. fit2d.angle_divisions=8");
   cmd->add_flag("--no-overlays", args->no_overlays, "skip overlays/ and contact_sheet.png");

@@ -15,6 +15,7 @@
 
 #include "core/frame_records.h"
 #include "core/progress.h"
+#include "core/text_parse.h"
 #include "experiments/build_info.h"
 #include "experiments/config.h"
 #include "experiments/report.h"
@@ -59,13 +60,9 @@ std::string Num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "";
 
 // Orders swept values numerically when both are numbers (2 < 10), else as text.
 bool ValueLess(const std::string& a, const std::string& b) {
-  char* ea = nullptr;
-  char* eb = nullptr;
-  const double da = std::strtod(a.c_str(), &ea);
-  const double db = std::strtod(b.c_str(), &eb);
-  const bool na = !a.empty() && *ea == '\0';
-  const bool nb = !b.empty() && *eb == '\0';
-  if (na && nb && da != db) return da < db;
+  double da = 0.0;
+  double db = 0.0;
+  if (ParseFiniteDouble(a, &da) && ParseFiniteDouble(b, &db) && da != db) return da < db;
   return a < b;
 }
 

@@ -5,19 +5,25 @@ silmocap_add_library(silmocap_solver
     angle_search.cc
     contour_analysis.cc
     fit2d.cc
+    fit2d_options.cc
     model_drawer.cc
     similarity.cc
     # frames, background and silhouette (Sec. 3.2)
     background.cc
+    background_options.cc
     frame_source.cc
     silhouette.cc
+    silhouette_options.cc
     # 3D lift, key frames, the pipeline and its outputs (Sec. 3.4)
     interpolation.cc
     keyframes.cc
     lift3d.cc
+    lift3d_options.cc
     library_versions.cc
     overlay.cc
     solve_pipeline.cc
+    solver_options.cc
+    solve_video.cc
   DEPS silmocap_core
   PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json
 )

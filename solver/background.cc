@@ -16,11 +16,6 @@
 namespace silmocap {
 namespace {
 
-// The largest RGB colour distance is sqrt(3) * 255 = 441.7; thresholds are
-// accepted up to 442.
-constexpr double kMaxColourDistance = 442.0;
-constexpr int kMaxWarmupFrames = 1000;
-
 // A read-only OpenCV header over an ImageRgb8 (no copy).
 cv::Mat WrapRgb(const ImageRgb8& image) {
   return cv::Mat(image.height, image.width, CV_8UC3, const_cast<uint8_t*>(image.pixels.data()));
@@ -272,7 +267,7 @@ class AdaptiveModel final : public BackgroundModel {
     }
     cv::Mat background(height_, width_, CV_8UC3);
     cv::parallel_for_(cv::Range(0, height_), [&](const cv::Range& rows) {
-      // Per-pixel sample buffers (n <= kMaxWarmupFrames), reused for every
+      // Per-pixel sample buffers (n <= kMaxBackgroundWarmupFrames), reused for every
       // pixel of the rows.
       std::vector<uint8_t> samples(6 * static_cast<size_t>(n));
       for (int y = rows.start; y < rows.end; ++y) {
@@ -399,53 +394,6 @@ StatusOr<BackgroundMethod> ParseBackgroundMethod(std::string_view name) {
   }
   return InvalidArgument("background.method = '{}': must be one of collins, median, mog2, knn",
                          name);
-}
-
-Status BackgroundOptions::Validate() const {
-  if (BackgroundMethodName(method) == "unknown") {
-    return InvalidArgument("background.method = {}: not a known method", static_cast<int>(method));
-  }
-  if (warmup_frames < 3 || warmup_frames > kMaxWarmupFrames) {
-    return InvalidArgument(
-        "background.warmup_frames = {}: must be in [3, {}]", warmup_frames, kMaxWarmupFrames);
-  }
-  if (!(adaptation_rate > 0.0 && adaptation_rate <= 1.0)) {
-    return InvalidArgument("background.adaptation_rate = {}: must be in (0, 1]", adaptation_rate);
-  }
-  if (!(motion_threshold >= 0.0 && motion_threshold <= kMaxColourDistance)) {
-    return InvalidArgument("background.motion_threshold = {}: must be in [0, {}]",
-                           motion_threshold,
-                           kMaxColourDistance);
-  }
-  if (update_guard_px < 0 || update_guard_px > 100) {
-    return InvalidArgument("background.update_guard_px = {}: must be in [0, 100]", update_guard_px);
-  }
-  if (!(stale_foreground_rate >= 0.0 && stale_foreground_rate < 1.0)) {
-    return InvalidArgument("background.stale_foreground_rate = {}: must be in [0, 1)",
-                           stale_foreground_rate);
-  }
-  if (!(shadow_min_brightness > 0.0 && shadow_min_brightness < 1.0)) {
-    return InvalidArgument("background.shadow_min_brightness = {}: must be in (0, 1)",
-                           shadow_min_brightness);
-  }
-  if (!(shadow_max_brightness >= shadow_min_brightness && shadow_max_brightness < 1.0)) {
-    return InvalidArgument(
-        "background.shadow_max_brightness = {}: must be in "
-        "[shadow_min_brightness = {}, 1)",
-        shadow_max_brightness,
-        shadow_min_brightness);
-  }
-  if (!(shadow_max_chroma_distance >= 0.0 && shadow_max_chroma_distance <= 1.0)) {
-    return InvalidArgument("background.shadow_max_chroma_distance = {}: must be in [0, 1]",
-                           shadow_max_chroma_distance);
-  }
-  if (!(mog2_var_threshold > 0.0 && std::isfinite(mog2_var_threshold))) {
-    return InvalidArgument("background.mog2_var_threshold = {}: must be > 0", mog2_var_threshold);
-  }
-  if (!(knn_dist2_threshold > 0.0 && std::isfinite(knn_dist2_threshold))) {
-    return InvalidArgument("background.knn_dist2_threshold = {}: must be > 0", knn_dist2_threshold);
-  }
-  return Status::Ok();
 }
 
 StatusOr<std::unique_ptr<BackgroundModel>> BackgroundModel::Create(

@@ -12,6 +12,13 @@
 namespace silmocap {
 
 class FrameSource;
+template <typename T>
+class OptionTable;
+
+// The largest RGB colour distance is sqrt(3) * 255 = 441.7; thresholds are accepted up to 442.
+inline constexpr double kMaxColourDistance = 442.0;
+// Collins/median hold the warm-up frames in memory: at most this many.
+inline constexpr int kMaxBackgroundWarmupFrames = 1000;
 
 enum class BackgroundMethod { kCollins, kMedian, kMog2, kKnn };
 std::string_view BackgroundMethodName(BackgroundMethod m);  // "collins" | "median" | "mog2" | "knn"
@@ -45,9 +52,8 @@ struct BackgroundOptions {
   // first `warmup_frames` (false), in LearnBackground with options. A slow
   // performer covers the same pixels through the first second, so those
   // pixels' static samples are mostly the performer; over the whole clip each
-  // pixel is uncovered more often. Measured on a rendered CMU walk (131_01, 90
-  // frames, 640x480): mean silhouette IoU 0.48 with the first 30 frames, 0.985
-  // spread. Costs one extra decoding pass; memory stays O(warm-up).
+  // pixel is uncovered more often (docs/decisions.md). Costs one extra decoding
+  // pass; memory stays O(warm-up).
   bool warmup_spread = true;
   // Collins/median: a foreground pixel that is darker than the background by a
   // factor in [shadow_min_brightness, shadow_max_brightness] (0 < min <= max <
@@ -63,10 +69,12 @@ struct BackgroundOptions {
   double mog2_var_threshold = 16.0;
   // KNN: squared distance threshold (> 0; OpenCV's default 400). Shadows off.
   double knn_dist2_threshold = 400.0;
-  // Validates every field; messages read "background.<field> = <value>:
-  // <constraint>".
+  // Checks every field against BackgroundOptionsTable(); messages read
+  // "solver.background.<field> = <value>: <constraint>".
   Status Validate() const;
 };
+// The solver.background.* keys (core/option_table.h).
+const OptionTable<BackgroundOptions>& BackgroundOptionsTable();
 
 class BackgroundModel {
  public:

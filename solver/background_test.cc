@@ -373,31 +373,35 @@ TEST(BackgroundOptions, ValidateNamesFieldValueAndConstraint) {
   EXPECT_TRUE(BackgroundOptions{}.Validate().ok());
   BackgroundOptions o;
   o.warmup_frames = 2;
-  EXPECT_EQ(o.Validate().message(), "background.warmup_frames = 2: must be in [3, 1000]");
+  EXPECT_EQ(o.Validate().message(), "solver.background.warmup_frames = 2: must be in [3, 1000]");
   o = {};
   o.adaptation_rate = 0.0;
-  EXPECT_EQ(o.Validate().message(), "background.adaptation_rate = 0: must be in (0, 1]");
+  EXPECT_EQ(o.Validate().message(), "solver.background.adaptation_rate = 0: must be in (0, 1]");
   o = {};
   o.motion_threshold = 500;
-  EXPECT_EQ(o.Validate().message(), "background.motion_threshold = 500: must be in [0, 442]");
+  EXPECT_EQ(o.Validate().message(),
+            "solver.background.motion_threshold = 500: must be in [0, 442]");
   o = {};
   o.adaptation_rate = std::nan("");
   EXPECT_FALSE(o.Validate().ok());
   o = {};
   o.shadow_max_brightness = 0.2;
-  EXPECT_NE(o.Validate().message().find("background.shadow_max_brightness = 0.2"),
+  EXPECT_NE(o.Validate().message().find("solver.background.shadow_max_brightness = 0.2"),
             std::string::npos);
   o = {};
   o.stale_foreground_rate = 1.0;
-  EXPECT_EQ(o.Validate().message(), "background.stale_foreground_rate = 1: must be in [0, 1)");
+  EXPECT_EQ(o.Validate().message(),
+            "solver.background.stale_foreground_rate = 1: must be in [0, 1)");
   o = {};
   o.mog2_var_threshold = 0;
-  EXPECT_NE(o.Validate().message().find("background.mog2_var_threshold = 0"), std::string::npos);
+  EXPECT_NE(o.Validate().message().find("solver.background.mog2_var_threshold = 0"),
+            std::string::npos);
   o = {};
   o.warmup_frames = 0;
   auto model = BackgroundModel::Create(o);
   ASSERT_FALSE(model.ok());
-  EXPECT_NE(model.status().message().find("background.warmup_frames = 0"), std::string::npos);
+  EXPECT_NE(model.status().message().find("solver.background.warmup_frames = 0"),
+            std::string::npos);
 }
 
 TEST(BackgroundOptions, MethodNamesRoundTrip) {

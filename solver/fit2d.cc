@@ -618,57 +618,6 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
 
 }  // namespace
 
-Status Fit2dOptions::Validate() const {
-  if (normalized_height_px < 50 || normalized_height_px > 2000) {
-    return InvalidArgument("fit2d.normalized_height_px = {}: must be in [50, 2000]",
-                           normalized_height_px);
-  }
-  if (angle_divisions < 2) {
-    return InvalidArgument("fit2d.angle_divisions = {}: must be >= 2", angle_divisions);
-  }
-  if (!(min_step_angle_deg > 0.0) || !std::isfinite(min_step_angle_deg)) {
-    return InvalidArgument("fit2d.min_step_angle_deg = {}: must be finite and > 0",
-                           min_step_angle_deg);
-  }
-  if (foreshortening_divisions < 2) {
-    return InvalidArgument("fit2d.foreshortening_divisions = {}: must be >= 2",
-                           foreshortening_divisions);
-  }
-  if (!(min_step_ratio >= 0.0 && min_step_ratio < 1.0)) {
-    return InvalidArgument("fit2d.min_step_ratio = {}: must be in [0, 1) (0 = 1 / length)",
-                           min_step_ratio);
-  }
-  if (min_corner_distance < 1) {
-    return InvalidArgument("fit2d.min_corner_distance = {}: must be >= 1", min_corner_distance);
-  }
-  if (!(min_corner_angle_diff_deg >= 0.0 && min_corner_angle_diff_deg <= 180.0)) {
-    return InvalidArgument("fit2d.min_corner_angle_diff_deg = {}: must be in [0, 180]",
-                           min_corner_angle_diff_deg);
-  }
-  SILMOCAP_RETURN_IF_ERROR(limits.Validate().WithContext("fit2d.limits"));
-  if (!(torso_depth_ratio > 0.0 && torso_depth_ratio <= 1.0)) {
-    return InvalidArgument("fit2d.torso_depth_ratio = {}: must be in (0, 1]", torso_depth_ratio);
-  }
-  if (min_arm_curve_rows < 1) {
-    return InvalidArgument("fit2d.min_arm_curve_rows = {}: must be >= 1", min_arm_curve_rows);
-  }
-  if (!(max_merged_leg_fraction >= 0.0 && max_merged_leg_fraction <= 1.0)) {
-    return InvalidArgument("fit2d.max_merged_leg_fraction = {}: must be in [0, 1]",
-                           max_merged_leg_fraction);
-  }
-  if (refine_passes < 0) {
-    return InvalidArgument("fit2d.refine_passes = {}: must be >= 0", refine_passes);
-  }
-  if (!(refine_translation_px >= 0.0 && refine_translation_px <= 50.0)) {
-    return InvalidArgument("fit2d.refine_translation_px = {}: must be in [0, 50]",
-                           refine_translation_px);
-  }
-  if (!(refine_step_deg > 0.0 && refine_step_deg <= 90.0)) {
-    return InvalidArgument("fit2d.refine_step_deg = {}: must be in (0, 90]", refine_step_deg);
-  }
-  return Status::Ok();
-}
-
 Pose2d ComposePose2d(glm::dvec2 pelvis_px,
                      double height_px,
                      const std::array<SegmentEstimate, kNumSegments>& segments,

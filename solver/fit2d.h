@@ -15,71 +15,68 @@
 
 namespace silmocap {
 
+template <typename T>
+class OptionTable;
+
 struct Fit2dOptions {
   // The silhouette is cropped to its bounding box and scaled to this height (pixels) before
   // fitting (Sec. 4: "we normalize the silhouette to a fixed size"). Range [50, 2000].
   int normalized_height_px = 200;
-  // Algorithm 1: numberOfDivision (>= 2) and minimumStepAngle (degrees, > 0).
+  // Algorithm 1: numberOfDivision, [2, 64], and minimumStepAngle (degrees), [0.01, 45]. The
+  // paper's 8 and 1 degree.
   int angle_divisions = 8;
   double min_step_angle_deg = 1.0;
-  // Algorithm 6: numberOfDivision (>= 2); minimumStepRatio, 0 = the paper's 1 / length (length
-  // of the segment in normalised pixels).
+  // Algorithm 6: numberOfDivision, [2, 64]; minimumStepRatio, [0, 0.5], 0 = the paper's
+  // 1 / length (length of the segment in normalised pixels).
   int foreshortening_divisions = 5;
   double min_step_ratio = 0.0;
-  // Algorithm 4: minimumCornerDistance (scan-line points, >= 1) and
-  // minimumCornerAngleDifference (degrees, >= 0).
+  // Algorithm 4: minimumCornerDistance (scan-line points, [1, 100]) and
+  // minimumCornerAngleDifference (degrees, [0, 180]). The paper's 4 and 10.
   int min_corner_distance = 4;
   double min_corner_angle_diff_deg = 10.0;
-  // Table 1(c) limits for Algorithm 1.
+  // Table 1(c) limits for Algorithm 1 (degrees, [-360, 720], min < max).
   JointLimits limits;
   // Model assumption for the torso's cross-section (see BodyDimensions::torso_depth_ratio), used
-  // to turn the measured torso width ratio into shoulder/hip spacing.
+  // to turn the measured torso width ratio into shoulder/hip spacing. (0, 1].
   double torso_depth_ratio = 0.5;
   // Implementation choice, not the paper: count pixels on bit-packed masks, redrawing only the
   // moving part's rows (true), or redraw the whole model into an 8-bit image per hypothesis and
   // count byte by byte (false, the plain reference). Both give identical results.
   bool use_bitpacked = true;
   // Occlusion rule: an arm whose contour curve has fewer scan lines than this is taken to lie in
-  // front of (or behind) the torso: flagged occluded and laid along the torso. >= 1.
+  // front of (or behind) the torso: flagged occluded and laid along the torso. [1, 1000].
   int min_arm_curve_rows = 9;
   // Occlusion rule: both lower legs are flagged occluded when the legs touch (one run) on more
   // than this fraction of the lower-leg scan lines. [0, 1].
   double max_merged_leg_fraction = 0.5;
   // Beyond the paper: passes of a final coordinate search on S over the limb and head angles
-  // (each angle tried at +-step, halving the step 4 times from refine_step_deg). 0 = the paper's
-  // pipeline only. >= 0.
+  // (each angle tried at +-step, halving the step 4 times from refine_step_deg, degrees,
+  // (0, 90]). Why: Algorithms 1-6 fit each segment once, in order; a last joint search mends
+  // the errors the order leaves. 0 = the paper's pipeline only. [0, 20].
   int refine_passes = 1;
   double refine_step_deg = 8.0;
   // Beyond the paper: in each step of that search, first the whole model is tried shifted by
-  // +-t along x and y, t halving from this value (pixels of the normalised silhouette, which is
-  // normalized_height_px tall). 0 = angles only. [0, 50]. On paper_walk / paper_dance it moved
-  // ours' MPJAE 9.5 -> 9.2 / 16.2 -> 14.7 degrees (inputs 187 -> 190 / 361 -> 348).
+  // +-t along x and y, t halving from this value (pixels of the normalised silhouette). Why: the
+  // torso is placed from Table 1 ratios of the silhouette's height, which a stride shortens.
+  // 0 = angles only. [0, 50].
   double refine_translation_px = 8.0;
-  // Beyond the paper: also measure the torso width on the scan lines of the torso's middle (the
-  // run through the torso axis, a low percentile over the rows) and keep the smaller of that and
-  // Algorithm 6's width ratio. Why: an arm swinging in front of or behind the torso (profile
-  // views) fills the full-width torso fragment, so Algorithm 6 alone reads a turned torso as
-  // frontal (width ratio ~1), which spreads the shoulders and hips. false = Algorithm 6 only
-  // (default: on paper_walk it cut the simulated user's joint corrections 178 -> 162 but raised
-  // MPJAE 14.0 -> 17.3 degrees, so it stays an option for sweeps).
+  // Beyond the paper: also measure the torso width on the scan lines of the torso's middle and
+  // keep the smaller of that and Algorithm 6's width ratio. Why: an arm in front of or behind
+  // the torso fills the full-width fragment, so Algorithm 6 alone reads a turned torso as frontal.
+  // Off by default (measured trade-off in docs/decisions.md).
   bool torso_width_from_rows = false;
-  // Beyond the paper: when the user's body orientation for the frame is one of the
-  // two profile classes, the shoulders are put on the neck and the hips on the pelvis, where a
-  // side view projects them, after the fit (ApplyOrientationPrior); the fitted elbows and knees
-  // stay and the upper arms and legs are measured again from there. Why: in profile an arm swinging
-  // in front of or behind the torso makes Algorithm 6 read the torso as nearly frontal (0.92 where
-  // the truth is 0.5), which spreads the shoulders and hips by ~15 px on a 320 px performer, more
-  // than the 10% tolerance of the user's corrections. The reported torso_width_ratio stays
-  // Algorithm 6's measurement: the lift reads the yaw from it, and in profile the width cannot tell
-  // 90 - a from 90 + a anyway. Measured (inputs / ours MPJAE / ours_auto MPJAE, off -> on):
-  // paper_walk 190 / 9.24 / 35.5 -> 173 / 9.40 / 35.8; paper_dance 348 / 14.70 / 45.2 -> 344
-  // / 14.70 / 45.2; gate walks 80 -> 70 and 80 -> 71 inputs. Alternatives measured and dropped:
-  // fitting with the side-view torso width throughout (the arms, pivoting on the axis, sometimes
-  // reversed: gate noisy walk ours_auto 31.8 -> 41.3 deg) and restricting Algorithm 6 to the
-  // class's widths.
+  // Beyond the paper: when the body orientation for the frame is one of the two profile classes,
+  // the shoulders are put on the neck and the hips on the pelvis after the fit
+  // (ApplyOrientationPrior); the fitted elbows and knees stay. Why: in profile an arm swinging in
+  // front of or behind the torso makes Algorithm 6 read the torso as nearly frontal, which
+  // spreads the shoulders and hips wider than a side view shows them (docs/decisions.md).
   bool orientation_prior = true;
+  // Checks every field against Fit2dOptionsTable(); messages name the key
+  // ("solver.fit2d.angle_divisions = 0: must be in [2, 64]").
   Status Validate() const;
 };
+// The solver.fit2d.* keys (core/option_table.h).
+const OptionTable<Fit2dOptions>& Fit2dOptionsTable();
 
 // A summary of one fit (for benchmarks, tests and diagnostics).
 struct Fit2dSummary {
@@ -106,9 +103,6 @@ void ApplyOrientationPrior(std::optional<BodyOrientation> orientation,
                            const Fit2dOptions& options,
                            Pose2d* pose);
 
-// Draws the rectangles of the 2D model for `pose` (image coordinates) into `canvas` (value 255),
-// with Table 1 diameters at the scale pose.height_px / model height (Sec. 3.3). For tests,
-// benchmarks and overlays. Segments with a zero foreshortening ratio draw nothing.
 // The fit's 2D kinematics: joints from the pelvis, the per-segment image angles and
 // foreshortening ratios, at scale height_px / model height (Table 1 body). Shoulders sit at the
 // neck and hips at the pelvis, offset across the torso axis by the Table 1 offsets times the
@@ -119,6 +113,10 @@ Pose2d ComposePose2d(glm::dvec2 pelvis_px,
                      const std::array<SegmentEstimate, kNumSegments>& segments,
                      double torso_width_ratio,
                      double torso_depth_ratio);
+
+// Draws the rectangles of the 2D model for `pose` (image coordinates) into `canvas` (value 255),
+// with Table 1 diameters at the scale pose.height_px / model height (Sec. 3.3). For tests,
+// benchmarks and overlays. Segments with a zero foreshortening ratio draw nothing.
 void DrawPose2dModel(const Pose2d& pose, double torso_depth_ratio, ImageGray8* canvas);
 
 }  // namespace silmocap

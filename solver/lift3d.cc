@@ -177,13 +177,6 @@ StatusOr<ScaleSource> ParseScaleSource(std::string_view name) {
   return InvalidArgument("scale source '{}': must be observed_height or taylor_minimum", name);
 }
 
-Status Lift3dOptions::Validate() const {
-  if (!(in_plane_ratio > 0.0 && in_plane_ratio <= 1.0)) {
-    return InvalidArgument("lift3d.in_plane_ratio = {}: must be in (0, 1]", in_plane_ratio);
-  }
-  return body.Validate().WithContext("lift3d.body");
-}
-
 Pose2d ToPerformerSided(const Pose2d& pose2d, BodyOrientation orientation, double yaw_deg) {
   if (!pose2d.image_sided) return pose2d;
   bool swap = FacesCamera(orientation);

@@ -16,6 +16,9 @@
 
 namespace silmocap {
 
+template <typename T>
+class OptionTable;
+
 enum class ScaleSource {
   kObservedHeight,  // s = Pose2d::height_px / model height (the paper, Sec. 3.4.1); falls back to
                     // kTaylorMinimum when height_px is not known (< 0, e.g. a Taylor user's clicks)
@@ -35,8 +38,11 @@ struct Lift3dOptions {
   // there (a 3% length error on a nearly parallel segment gives a 14 degree tilt). Matches the
   // simulated user's default threshold. Range (0, 1]; 1 = always Eq. (5) (the paper).
   double in_plane_ratio = 0.95;
+  // Checks every field against Lift3dOptionsTable() ("solver.lift3d.<key> = ...").
   Status Validate() const;
 };
+// The solver.lift3d.* keys (core/option_table.h).
+const OptionTable<Lift3dOptions>& Lift3dOptionsTable();
 
 struct Lift3dResult {
   PoseParams params;                                     // camera frame; pelvis at depth 0

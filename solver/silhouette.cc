@@ -10,27 +10,6 @@
 #include <opencv2/imgproc.hpp>
 
 namespace silmocap {
-namespace {
-
-constexpr double kMaxColourDistance = 442.0;  // sqrt(3) * 255 = 441.7, rounded up
-constexpr int kMaxMorphRadiusPx = 50;
-
-}  // namespace
-
-Status SilhouetteOptions::Validate() const {
-  if (!(threshold >= 0.0 && threshold <= kMaxColourDistance)) {
-    return InvalidArgument("silhouette.threshold = {}: must be in [0, 442]", threshold);
-  }
-  if (morph_radius_px < 0 || morph_radius_px > kMaxMorphRadiusPx) {
-    return InvalidArgument(
-        "silhouette.morph_radius_px = {}: must be in [0, {}]", morph_radius_px, kMaxMorphRadiusPx);
-  }
-  if (!(min_area_fraction >= 0.0 && min_area_fraction <= 1.0)) {
-    return InvalidArgument("silhouette.min_area_fraction = {}: must be in [0, 1]",
-                           min_area_fraction);
-  }
-  return Status::Ok();
-}
 
 StatusOr<SilhouetteResult> SilhouetteExtractor::Extract(const ImageGray8& foreground) {
   SILMOCAP_RETURN_IF_ERROR(options_.Validate());

@@ -7,6 +7,9 @@
 
 namespace silmocap {
 
+template <typename T>
+class OptionTable;
+
 struct SilhouetteOptions {
   // Colour distance |frame - background| (Euclidean over RGB, 0..442) above
   // which a pixel is foreground. Applied by BackgroundModel::Apply (the solver
@@ -23,10 +26,12 @@ struct SilhouetteOptions {
   double min_area_fraction = 0.002;
   // Keep the component nearest the previous frame's (else the largest).
   bool track_previous = true;
-  // Validates every field; messages read "silhouette.<field> = <value>:
-  // <constraint>".
+  // Checks every field against SilhouetteOptionsTable(); messages read
+  // "solver.silhouette.<field> = <value>: <constraint>".
   Status Validate() const;
 };
+// The solver.silhouette.* keys (core/option_table.h).
+const OptionTable<SilhouetteOptions>& SilhouetteOptionsTable();
 
 // Axis-aligned box in image pixels (x right, y down); (x, y) is the top-left
 // pixel.

@@ -165,13 +165,13 @@ TEST(SilhouetteOptions, ValidateNamesFieldValueAndConstraint) {
   EXPECT_TRUE(SilhouetteOptions{}.Validate().ok());
   SilhouetteOptions o;
   o.threshold = -1;
-  EXPECT_EQ(o.Validate().message(), "silhouette.threshold = -1: must be in [0, 442]");
+  EXPECT_EQ(o.Validate().message(), "solver.silhouette.threshold = -1: must be in [0, 442]");
   o = {};
   o.morph_radius_px = -2;
-  EXPECT_EQ(o.Validate().message(), "silhouette.morph_radius_px = -2: must be in [0, 50]");
+  EXPECT_EQ(o.Validate().message(), "solver.silhouette.morph_radius_px = -2: must be in [0, 50]");
   o = {};
   o.min_area_fraction = 1.5;
-  EXPECT_EQ(o.Validate().message(), "silhouette.min_area_fraction = 1.5: must be in [0, 1]");
+  EXPECT_EQ(o.Validate().message(), "solver.silhouette.min_area_fraction = 1.5: must be in [0, 1]");
   o = {};
   o.threshold = std::nan("");
   EXPECT_FALSE(o.Validate().ok());

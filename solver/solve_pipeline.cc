@@ -47,15 +47,6 @@ void Bracket(const std::vector<int>& keys, int i, int* before, int* after) {
 
 }  // namespace
 
-Status SolverOptions::Validate() const {
-  SILMOCAP_RETURN_IF_ERROR(background.Validate());
-  SILMOCAP_RETURN_IF_ERROR(silhouette.Validate());
-  SILMOCAP_RETURN_IF_ERROR(fit2d.Validate());
-  SILMOCAP_RETURN_IF_ERROR(lift3d.Validate());
-  SILMOCAP_RETURN_IF_ERROR(keyframes.Validate());
-  return Status::Ok();
-}
-
 StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source,
                                                const SolverOptions& options,
                                                const ProgressCallback& progress,

@@ -23,16 +23,21 @@
 
 namespace silmocap {
 
-// All solver options, as the config's `solver.` keys.
+// All solver options, as the config's `solver.` keys (SolverOptionsTable). Key frames are not
+// among them: they are chosen by the caller (the config's top-level `keyframes`,
+// `solve --keyframes`) and passed to SelectKeyframes.
 struct SolverOptions {
   BackgroundOptions background;
   SilhouetteOptions silhouette;
   Fit2dOptions fit2d;
   Lift3dOptions lift3d;
-  KeyframeOptions keyframes;
+  // How the frames between key frames are interpolated (Sec. 3.4: the paper's linear).
   InterpolationMode interpolation = InterpolationMode::kLinear;
+  // Checks every field against SolverOptionsTable() ("solver.<stage>.<key> = ...").
   Status Validate() const;
 };
+// The solver.* keys (core/option_table.h).
+const OptionTable<SolverOptions>& SolverOptionsTable();
 
 // Result of the 2D pass for one frame.
 struct Frame2d {

@@ -10,6 +10,7 @@ silmocap_add_library(silmocap_synth
     motion_source.cc
     render_clip.cc
     render_frame.cc
+    render_options.cc
     render_sequence.cc
     shading.cc
   DEPS silmocap_core

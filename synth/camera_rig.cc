@@ -9,31 +9,6 @@
 
 namespace silmocap {
 
-Status CameraOptions::Validate() const {
-  if (width_px < 1 || width_px > 16384) {
-    return InvalidArgument("camera.width_px = {}: must be in [1, 16384]", width_px);
-  }
-  if (height_px < 1 || height_px > 16384) {
-    return InvalidArgument("camera.height_px = {}: must be in [1, 16384]", height_px);
-  }
-  if (!std::isfinite(azimuth_deg)) {
-    return InvalidArgument("camera.azimuth_deg = {}: must be finite", azimuth_deg);
-  }
-  if (!(distance_m > 0.0) || !std::isfinite(distance_m)) {
-    return InvalidArgument("camera.distance_m = {}: must be > 0", distance_m);
-  }
-  if (!std::isfinite(height_m)) {
-    return InvalidArgument("camera.height_m = {}: must be finite", height_m);
-  }
-  if (!(focal_px >= 0.0) || !std::isfinite(focal_px)) {
-    return InvalidArgument("camera.focal_px = {}: must be >= 0 (0 = fit)", focal_px);
-  }
-  if (!(fill > 0.0 && fill <= 1.0)) {
-    return InvalidArgument("camera.fill = {}: must be in (0, 1]", fill);
-  }
-  return Status::Ok();
-}
-
 StatusOr<CameraRig> MakeCameraRig(const std::vector<SkeletonPose>& world_poses,
                                   const BodyDimensions& body,
                                   const CameraOptions& options) {

@@ -26,26 +26,33 @@
 
 namespace silmocap {
 
+template <typename T>
+class OptionTable;
+
 struct CameraOptions {
   CameraType type = CameraType::kOrthographic;
-  int width_px = 640;   // [1, 16384]
-  int height_px = 480;  // [1, 16384]
-  // Azimuth of the camera around the performer (degrees, any value; see the file comment):
+  int width_px = 640;   // [32, 8192]
+  int height_px = 480;  // [32, 8192]
+  // Azimuth of the camera around the performer (degrees, [-360, 360]; see the file comment):
   // 0 = in front of the performer's initial facing direction, 90 = at the performer's left side
   // (the performer is seen in profile facing image left).
   double azimuth_deg = 90.0;
-  // Distance from the clip's mean pelvis (m, > 0). For the orthographic camera it only places
-  // the ray origins; for perspective it sets the viewpoint.
+  // Distance from the clip's mean pelvis (m, (0.5, 1000]). For the orthographic camera it only
+  // places the ray origins; for perspective it sets the viewpoint.
   double distance_m = 8.0;
-  // Perspective only: camera height above the ground plane (m, any finite value).
+  // Perspective only: camera height above the ground plane (m, [-100, 100]).
   double height_m = 1.0;
-  // Perspective only: focal length (pixels, >= 0; 0 = fit the clip's extent into `fill`).
+  // Perspective only: focal length (pixels, [0, 1e6]; 0 = fit the clip's extent into `fill`).
   double focal_px = 0.0;
   // Fraction of the frame the clip's extent (all frames, plus the body's radius) fills at most,
   // (0, 1]. The extent is centred, so the feet stay above the bottom edge.
   double fill = 0.8;
+  // Checks every field against CameraOptionsTable() ("render.<key> = ...").
   Status Validate() const;
 };
+// The camera's render.* keys: render.camera, render.size, render.azimuth_deg, render.distance_m,
+// render.camera_height_m, render.focal_px, render.fill (core/option_table.h).
+const OptionTable<CameraOptions>& CameraOptionsTable();
 
 struct CameraRig {
   Camera camera;

@@ -8,32 +8,6 @@
 #include "synth/joint_map.h"
 
 namespace silmocap {
-namespace {
-
-constexpr double kMaxFps = 1000.0;
-
-// Parses all of `s` as an int; false for empty text, trailing characters or overflow.
-}  // namespace
-
-Status MotionOptions::Validate() const {
-  if (path.empty()) return InvalidArgument("motion.path = '': must name a BVH file");
-  if (joint_map.empty()) {
-    return InvalidArgument(
-        "motion.joint_map = '': must be auto, cmu, secondlife or a mapping file");
-  }
-  if (!std::isfinite(fps) || fps < 0.0) {
-    return InvalidArgument("motion.fps = {}: must be > 0 (0 keeps the clip's own rate)", fps);
-  }
-  // An upper bound keeps a typo (fps 25000) from asking for millions of resampled frames.
-  if (fps > kMaxFps) return InvalidArgument("motion.fps = {}: must be <= {}", fps, kMaxFps);
-  if (start < 0) return InvalidArgument("motion.start = {}: must be >= 0", start);
-  if (end != -1 && end <= start) {
-    return InvalidArgument(
-        "motion.end = {}: must be > start ({}) or -1 for the end of the clip", end, start);
-  }
-  if (step <= 0) return InvalidArgument("motion.step = {}: must be >= 1", step);
-  return Status::Ok();
-}
 
 Status ParseFrameRange(const std::string& text, int* start, int* end, int* step) {
   const size_t c1 = text.find(':');
@@ -69,6 +43,10 @@ Status ParseFrameRange(const std::string& text, int* start, int* end, int* step)
 
 StatusOr<MotionClip> LoadMotionClip(const MotionOptions& options, const BodyDimensions& body) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
+  if (options.path.empty()) return InvalidArgument("motion.path = : must name a BVH file");
+  if (options.joint_map.empty()) {
+    return InvalidArgument("motion.joint_map = : must be auto, cmu, secondlife or a mapping file");
+  }
   SILMOCAP_RETURN_IF_ERROR(body.Validate());
   SILMOCAP_ASSIGN_OR_RETURN(BvhClip clip, ReadBvh(options.path));
   if (clip.num_frames < 1) return DataLoss("{}: the clip has no frames", options.path);

@@ -13,6 +13,9 @@
 
 namespace silmocap {
 
+template <typename T>
+class OptionTable;
+
 // Which source joints define each model joint. Built-in maps exist for the CMU skeletons shipped
 // in data/mocap/ ("cmu" for 131_xx: LeftHip/LeftKnee/...; "secondlife" for 60_01_scaled:
 // hip/lThigh/lShin/...); "auto" picks one by the joint names found in the file; any other value
@@ -29,8 +32,11 @@ struct MotionOptions {
   int start = 0;
   int end = -1;
   int step = 1;
+  // Checks every field against MotionOptionsTable() ("motion.<key> = ...").
   Status Validate() const;
 };
+// The motion.* keys (core/option_table.h).
+const OptionTable<MotionOptions>& MotionOptionsTable();
 
 // Parses "START:END:STEP", "START:END" or "START:" (END exclusive; empty END = to the end).
 Status ParseFrameRange(const std::string& text, int* start, int* end, int* step);

@@ -16,25 +16,6 @@
 
 namespace silmocap {
 
-Status RenderOptions::Validate() const {
-  SILMOCAP_RETURN_IF_ERROR(camera.Validate());
-  if (!(body_height_m >= 0.5 && body_height_m <= 3.0)) {
-    return InvalidArgument("render.body_height_m = {}: must be in [0.5, 3]", body_height_m);
-  }
-  if (!(body_perturb >= 0.0 && body_perturb < 0.5)) {
-    return InvalidArgument("body.perturb = {}: must be in [0, 0.5)", body_perturb);
-  }
-  if (!(torso_depth_ratio > 0.0 && torso_depth_ratio <= 1.0)) {
-    return InvalidArgument("render.torso_depth_ratio = {}: must be in (0, 1]", torso_depth_ratio);
-  }
-  FrameRenderOptions f;
-  f.noise_sigma = noise_sigma;
-  f.flicker = flicker;
-  f.supersampling = supersampling;
-  f.threads = threads;
-  return f.Validate();
-}
-
 BodyDimensions RenderBody(const RenderOptions& options) {
   BodyDimensions body = Table1Body(options.body_height_m, options.torso_depth_ratio);
   if (options.body_perturb > 0.0) body = PerturbBody(body, options.body_perturb, options.seed);
@@ -51,7 +32,8 @@ nlohmann::json SequenceJson(const RenderOptions& o,
                             const CameraRig& rig,
                             const BodyDimensions& body,
                             const MotionClip& clip,
-                            int frames) {
+                            int frames,
+                            const RenderProvenance& provenance) {
   using nlohmann::json;
   const Camera& c = rig.camera;
   json cam = {
@@ -106,8 +88,8 @@ nlohmann::json SequenceJson(const RenderOptions& o,
       {"height_m", o.camera.height_m},
       {"frames", {{"start", o.motion.start}, {"end", o.motion.end}, {"step", o.motion.step}}},
       {"fps_requested", o.motion.fps}};
-  json provenance = json::object();
-  for (const auto& [key, value] : o.provenance) provenance[key] = value;
+  json provenance_json = json::object();
+  for (const auto& [key, value] : provenance) provenance_json[key] = value;
   return {{"frames", frames},
           {"fps", clip.fps},
           {"camera", cam},
@@ -121,7 +103,7 @@ nlohmann::json SequenceJson(const RenderOptions& o,
             {"frame_numbers", numbers}}},
           {"render", render},
           {"seed", o.seed},
-          {"provenance", provenance},
+          {"provenance", provenance_json},
           {"part_labels",
            "0 = background, 1..10 = head, torso, left_upper_arm, left_lower_arm, "
            "right_upper_arm, right_lower_arm, left_upper_leg, left_lower_leg, "
@@ -133,7 +115,8 @@ nlohmann::json SequenceJson(const RenderOptions& o,
 StatusOr<RenderSummary> RenderClip(const MotionClip& clip,
                                    const RenderOptions& options,
                                    const std::string& out_dir,
-                                   const std::function<void(int done, int total)>& progress) {
+                                   const std::function<void(int done, int total)>& progress,
+                                   const RenderProvenance& provenance) {
   const auto start = std::chrono::steady_clock::now();
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   if (out_dir.empty()) return InvalidArgument("output directory: must not be empty");
@@ -177,7 +160,7 @@ StatusOr<RenderSummary> RenderClip(const MotionClip& clip,
   SILMOCAP_RETURN_IF_ERROR(truth_file->Commit());
   SILMOCAP_RETURN_IF_ERROR(
       WriteFileAtomic((fs::path(out_dir) / "sequence.json").string(),
-                      SequenceJson(options, rig, body, clip, total).dump(2) + "\n"));
+                      SequenceJson(options, rig, body, clip, total, provenance).dump(2) + "\n"));
   RenderSummary summary;
   summary.frames = total;
   summary.fps = clip.fps;

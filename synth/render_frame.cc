@@ -18,8 +18,7 @@ namespace silmocap {
 
 Status FrameRenderOptions::Validate() const {
   if (!(noise_sigma >= 0.0 && noise_sigma <= 100.0)) {
-    return InvalidArgument("render.noise_sigma = {}: must be in [0, 100] (8-bit levels)",
-                           noise_sigma);
+    return InvalidArgument("render.noise = {}: must be in [0, 100] (8-bit levels)", noise_sigma);
   }
   if (!(flicker >= 0.0 && flicker <= 0.5)) {
     return InvalidArgument("render.flicker = {}: must be in [0, 0.5]", flicker);

@@ -365,7 +365,7 @@ TEST(RenderFrame, BadOptionsNameTheField) {
   };
   FrameRenderOptions fo;
   fo.noise_sigma = -1;
-  expect_field(fo.Validate(), "render.noise_sigma");
+  expect_field(fo.Validate(), "render.noise");
   fo = {};
   fo.supersampling = 0;
   expect_field(fo.Validate(), "render.supersampling");
@@ -377,18 +377,18 @@ TEST(RenderFrame, BadOptionsNameTheField) {
   expect_field(fo.Validate(), "render.threads");
   CameraOptions co;
   co.fill = 0.0;
-  expect_field(co.Validate(), "camera.fill");
+  expect_field(co.Validate(), "render.fill");
   co = {};
   co.width_px = 0;
-  expect_field(co.Validate(), "camera.width_px");
+  expect_field(co.Validate(), "render.size");
   co = {};
   co.distance_m = -3;
-  expect_field(co.Validate(), "camera.distance_m");
+  expect_field(co.Validate(), "render.distance_m");
   // A perspective camera inside the performer's reach.
   co = {};
   co.type = CameraType::kPerspective;
   co.distance_m = 0.2;
-  expect_field(MakeCameraRig({TestPose()}, Table1Body(), co).status(), "camera.distance_m");
+  expect_field(MakeCameraRig({TestPose()}, Table1Body(), co).status(), "render.distance_m");
   // Empty clip, and a background of the wrong size.
   EXPECT_FALSE(MakeCameraRig({}, Table1Body(), CameraOptions()).ok());
   auto rig = MakeCameraRig({TestPose()}, Table1Body(), CameraOptions());

@@ -4,10 +4,11 @@ namespace silmocap {
 
 StatusOr<RenderSummary> RenderSequence(const RenderOptions& options,
                                        const std::string& out_dir,
-                                       const std::function<void(int done, int total)>& progress) {
+                                       const std::function<void(int done, int total)>& progress,
+                                       const RenderProvenance& provenance) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   SILMOCAP_ASSIGN_OR_RETURN(MotionClip clip, LoadMotionClip(options.motion, RenderBody(options)));
-  return RenderClip(clip, options, out_dir, progress);
+  return RenderClip(clip, options, out_dir, progress, provenance);
 }
 
 }  // namespace silmocap

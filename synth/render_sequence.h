@@ -23,9 +23,13 @@ namespace silmocap {
 
 // CameraOptions: synth/camera_rig.h (with the azimuth convention).
 
-// Options of a render. The config loader maps render.camera -> camera, render.background ->
-// background, render.size -> camera.width_px/height_px, render.noise -> noise_sigma,
-// render.seed -> seed, body.perturb -> body_perturb. Validate() checks every field (and camera).
+template <typename T>
+class OptionTable;
+
+// Options of a render. Config keys (RenderOptionsTable): motion.* (MotionOptions), render.camera,
+// render.size and the other camera keys (CameraOptions), render.background, render.noise
+// (noise_sigma), render.shadow, render.flicker, render.supersampling, render.seed,
+// render.threads, body.height_m, body.perturb, body.torso_depth_ratio.
 struct RenderOptions {
   MotionOptions motion;            // clip, joint map, resampling and frame range
   CameraOptions camera;            // synth/camera_rig.h
@@ -39,11 +43,15 @@ struct RenderOptions {
   int supersampling = 1;           // colour rays per pixel per axis, [1, 4]
   int threads = 0;                 // worker threads, [0, 256]; 0 = all cores
   uint64_t seed = 1;               // noise, flicker, procedural texture, body perturbation
-  // Recorded verbatim under "provenance" in sequence.json (git revision, library versions).
-  // synth cannot know them itself; the CLI and the experiment runner fill them in.
-  std::vector<std::pair<std::string, std::string>> provenance;
+  // Checks every field against RenderOptionsTable() ("render.noise = 110: must be in [0, 100]").
   Status Validate() const;
 };
+// The motion.*, render.* and body.* keys (core/option_table.h).
+const OptionTable<RenderOptions>& RenderOptionsTable();
+
+// What a render records verbatim under "provenance" in sequence.json (git revision, library
+// versions). synth cannot know them itself; the CLI and the experiment runner pass them.
+using RenderProvenance = std::vector<std::pair<std::string, std::string>>;
 
 struct RenderSummary {
   int frames = 0;
@@ -61,7 +69,8 @@ BodyDimensions RenderBody(const RenderOptions& options);
 StatusOr<RenderSummary> RenderSequence(
     const RenderOptions& options,
     const std::string& out_dir,
-    const std::function<void(int done, int total)>& progress = {});
+    const std::function<void(int done, int total)>& progress = {},
+    const RenderProvenance& provenance = {});
 
 // Renders an already loaded world-frame clip into out_dir (same layout and files as
 // RenderSequence; options.motion is only recorded in sequence.json). The camera is fitted to the
@@ -69,6 +78,7 @@ StatusOr<RenderSummary> RenderSequence(
 StatusOr<RenderSummary> RenderClip(const MotionClip& clip,
                                    const RenderOptions& options,
                                    const std::string& out_dir,
-                                   const std::function<void(int done, int total)>& progress = {});
+                                   const std::function<void(int done, int total)>& progress = {},
+                                   const RenderProvenance& provenance = {});
 
 }  // namespace silmocap

@@ -140,13 +140,13 @@ TEST(RenderOptions, BadValuesNameTheField) {
   expect_field(o, "body.perturb");
   o = {};
   o.noise_sigma = -0.1;
-  expect_field(o, "render.noise_sigma");
+  expect_field(o, "render.noise");
   o = {};
   o.camera.height_px = 0;
-  expect_field(o, "camera.height_px");
+  expect_field(o, "render.size");
   o = {};
   o.torso_depth_ratio = 0.0;
-  expect_field(o, "render.torso_depth_ratio");
+  expect_field(o, "body.torso_depth_ratio");
   EXPECT_TRUE(RenderOptions().Validate().ok());
 }
 

@@ -152,7 +152,7 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
     }
     inputs.Add(k);
   }
-  const std::vector<int> keys = SelectKeyframes(*frames, options.keyframes);
+  const std::vector<int> keys = SelectKeyframes(*frames, KeyframeOptions{});
   StatusOr<std::vector<SolvedFrame>> solved = Lift3dSequence(*frames, keys, inputs, options);
   ASSERT_TRUE(solved.ok()) << solved.status().message();
   ASSERT_EQ(solved->size(), frames->size());
@@ -197,7 +197,7 @@ TEST_F(SolveEndToEnd, CliWritesOutputsAndResolvedOptions) {
   EXPECT_FALSE(fs::exists(out / "overlays"));
   StatusOr<std::string> json = ReadFileToString((out / "solve.json").string());
   ASSERT_TRUE(json.ok());
-  EXPECT_NE(json->find("\"solver.keyframes\": \"every:4\""), std::string::npos) << *json;
+  EXPECT_NE(json->find("\"keyframes\": \"every:4\""), std::string::npos) << *json;
   EXPECT_NE(json->find("git_revision"), std::string::npos);
 }
 
@@ -232,7 +232,8 @@ TEST_F(SolveEndToEnd, CliErrorsNameTheInputAndExitNonZero) {
                        (kTmp / "z").string() + " --set fit2d.angle_divisions=abc",
                    &log),
             0);
-  EXPECT_NE(log.find("fit2d.angle_divisions = 'abc': not an integer"), std::string::npos) << log;
+  EXPECT_NE(log.find("solver.fit2d.angle_divisions = abc: expected an integer"), std::string::npos)
+      << log;
   EXPECT_FALSE(fs::exists(kTmp / "z" / "poses.jsonl"));
 }
 

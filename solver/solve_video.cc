@@ -1,0 +1,114 @@
+#include "solver/solve_video.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "core/frame_records.h"
+#include "core/option_table.h"
+#include "solver/frame_source.h"
+
+namespace silmocap {
+namespace {
+
+// The BVH's frame rate: the option, else the video's own, else 25 for a folder of frames.
+double ResolveFps(const VideoSolveOptions& options) {
+  if (options.fps > 0.0) return options.fps;
+  if (std::filesystem::is_directory(options.input)) return 25.0;
+  const double fps = VideoFrameRate(options.input);
+  return fps > 0.0 ? fps : 25.0;
+}
+
+}  // namespace
+
+Status VideoSolveOptions::Validate() const {
+  if (input.empty())
+    return InvalidArgument("input: a video file or a folder of frames is required");
+  if (out_dir.empty()) return InvalidArgument("--out: an output directory is required");
+  if (!OptionRange{0, 1000}.Contains(fps)) {
+    return InvalidArgument("--fps = {}: must be in [0, 1000] (0 = the video's own rate)", fps);
+  }
+  SILMOCAP_RETURN_IF_ERROR(keyframes.Validate());
+  return solver.Validate();
+}
+
+StatusOr<std::vector<int>> KeyframesWithUserJoints(const std::vector<Frame2d>& frames,
+                                                   const KeyframeOptions& policy,
+                                                   const UserInputs& inputs,
+                                                   const std::string& inputs_file) {
+  std::vector<int> keys = SelectKeyframes(frames, policy);
+  for (const KeyframeInput& entry : inputs.entries()) {
+    if (entry.frame < 0 || entry.frame >= static_cast<int>(frames.size())) {
+      return OutOfRange("{}: an entry for frame {} is outside the input (frames 0..{})",
+                        inputs_file,
+                        entry.frame,
+                        static_cast<int>(frames.size()) - 1);
+    }
+    if (!entry.joints_px.empty() && frames[entry.frame].status == "ok") keys.push_back(entry.frame);
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
+StatusOr<VideoSolveSummary> SolveVideo(
+    const VideoSolveOptions& options,
+    const std::vector<std::pair<std::string, std::string>>& provenance,
+    const ProgressCallback& progress) {
+  SILMOCAP_RETURN_IF_ERROR(options.Validate());
+  UserInputs inputs;
+  if (!options.inputs_file.empty()) {
+    SILMOCAP_ASSIGN_OR_RETURN(inputs, UserInputs::ReadYaml(options.inputs_file));
+  }
+  SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> source, FrameSource::Open(options.input));
+  VideoSolveSummary summary;
+  summary.fps = ResolveFps(options);
+  summary.user_inputs = inputs.CountInputs();
+
+  // The user's orientation statements are the 2D fit's prior (Fit2dOptions::orientation_prior).
+  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<Frame2d> frames,
+                            Solve2dSequence(*source, options.solver, progress, {}, &inputs));
+  SILMOCAP_ASSIGN_OR_RETURN(
+      summary.keyframes,
+      KeyframesWithUserJoints(frames, options.keyframes, inputs, options.inputs_file));
+  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> solved,
+                            Lift3dSequence(frames, summary.keyframes, inputs, options.solver));
+  SILMOCAP_RETURN_IF_ERROR(WriteSolveOutputs(*source,
+                                             frames,
+                                             solved,
+                                             options.solver,
+                                             summary.fps,
+                                             options.out_dir,
+                                             options.write_overlays));
+
+  double fit_ms = 0.0;
+  for (const Frame2d& f : frames) {
+    summary.no_performer_frames += f.status == "no_performer" ? 1 : 0;
+    fit_ms += f.time_ms;
+  }
+  summary.frames = static_cast<int>(frames.size());
+  summary.fit_ms_per_frame = frames.empty() ? 0.0 : fit_ms / frames.size();
+
+  // solve.json: what was run, with which options, from which tree.
+  nlohmann::ordered_json j;
+  j["input"] = options.input;
+  j["inputs_file"] = options.inputs_file;
+  j["user_inputs"] = summary.user_inputs;
+  j["fps"] = summary.fps;
+  j["frames"] = summary.frames;
+  j["no_performer_frames"] = summary.no_performer_frames;
+  j["keyframes"] = summary.keyframes;
+  nlohmann::ordered_json opts;
+  opts["keyframes"] = KeyframeSpecString(options.keyframes);
+  for (const auto& [k, v] : SolverOptionsTable().List(options.solver)) opts[k] = v;
+  j["options"] = opts;
+  nlohmann::ordered_json prov;
+  for (const auto& [k, v] : provenance) prov[k] = v;
+  j["provenance"] = prov;
+  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic(
+      (std::filesystem::path(options.out_dir) / "solve.json").string(), j.dump(2) + "\n"));
+  return summary;
+}
+
+}  // namespace silmocap
