@@ -5,9 +5,18 @@ silmocap_add_library(silmocap_experiments
     build_info.cc
     config.cc
     gate.cc
+    method_ours.cc
+    method_ours_auto.cc
+    method_taylor.cc
+    render_cache.cc
     report.cc
     run_experiment.cc
+    run_methods.cc
+    run_outputs.cc
+    scored_2d_pass.cc
+    subprocess.cc
     sweep.cc
+    sweep_local.cc
     taylor_baseline.cc
   DEPS silmocap_core silmocap_synth silmocap_solver silmocap_eval
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json

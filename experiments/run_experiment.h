@@ -1,12 +1,12 @@
-// `silmocap run` (issue 4 part 4): one experiment end to end. Renders the config's clip (or
-// reuses the render cache), runs the solver's 2D pass once, then three methods on the same 2D
-// results:
+// `silmocap run`: one experiment end to end. Renders the config's clip (or reuses the render
+// cache, experiments/render_cache.h), runs the solver's 2D pass once with its silhouettes scored
+// (experiments/scored_2d_pass.h), then every method of experiments/run_method.h on the same 2D
+// results and key frames:
 //   ours_auto  the simulated user's orientation and directions only (no joint corrections),
 //   ours       the simulated user including occluded-joint corrections (the paper's method),
 //   taylor     the Taylor-style manual baseline (experiments/taylor_baseline.h),
-// scores all three against the ground truth and writes DIR/{config.resolved.yaml, frames.csv,
-// summary.json, summary.md} plus the solver outputs of `ours` (poses.jsonl, motion.bvh). Every
-// file is written atomically. Timings appear only in fields whose name starts with "time_".
+// scores them against the ground truth and writes the files of experiments/run_outputs.h plus
+// the solver outputs of `ours` (poses.jsonl, motion.bvh, overlays on request) at the top of DIR.
 #pragma once
 
 #include <string>
@@ -14,6 +14,7 @@
 
 #include "core/status.h"
 #include "experiments/config.h"
+#include "experiments/render_cache.h"
 
 namespace silmocap {
 
@@ -44,19 +45,6 @@ struct RunResult {
   double input_ratio = 0.0;           // ours / taylor inputs
 };
 
-// Renders `config` into the cache unless an entry with its RenderHash exists. Concurrent callers
-// for the same hash render into private temporary folders; the first rename into place wins and
-// the others discard their copy. Returns the cache entry's folder.
-StatusOr<std::string> EnsureRender(const ExperimentConfig& config,
-                                   const std::string& cache_dir,
-                                   const std::string& source_dir,
-                                   bool show_progress,
-                                   bool* was_cached = nullptr);
-
 StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptions& options);
-
-// A config path as given, or relative to `source_dir` when it does not exist as given (configs
-// name data/ paths relative to the repository root).
-std::string ResolveDataPath(const std::string& path, const std::string& source_dir);
 
 }  // namespace silmocap

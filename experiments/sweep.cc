@@ -1,16 +1,13 @@
 #include "experiments/sweep.h"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <thread>
 
-#include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
 #include "core/frame_records.h"
@@ -20,6 +17,7 @@
 #include "experiments/config.h"
 #include "experiments/report.h"
 #include "experiments/run_experiment.h"
+#include "experiments/sweep_backend.h"
 
 namespace silmocap {
 namespace fs = std::filesystem;
@@ -247,37 +245,6 @@ bool RunFinished(const std::string& run_dir) {
   return fs::exists(fs::path(run_dir) / "summary.json", ec);
 }
 
-// Starts `silmocap run` for one plan; stdout/stderr go to DIR/logs/<hash>.log. Returns the pid.
-StatusOr<pid_t> StartRun(const SweepRunPlan& plan,
-                         const std::string& binary,
-                         const std::string& cache_dir,
-                         const std::string& log_path) {
-  const std::string tmp = plan.run_dir + kTmpSuffix;
-  std::error_code ec;
-  fs::remove_all(tmp, ec);  // a leftover from a killed sweep: redo the run from scratch
-  std::vector<std::string> args = {binary, "run", plan.config_path, "--out", tmp, "--quiet"};
-  if (!cache_dir.empty()) {
-    args.push_back("--cache");
-    args.push_back(cache_dir);
-  }
-  const pid_t pid = fork();
-  if (pid < 0) return Internal("sweep: fork failed for run {}", plan.hash);
-  if (pid == 0) {
-    const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-      close(fd);
-    }
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 std::string SelfExecutable() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
@@ -311,44 +278,44 @@ StatusOr<SweepResult> RunSweep(const SweepSpec& spec, const SweepOptions& option
   }
   std::error_code ec;
   fs::create_directories(fs::path(options.out_dir) / "logs", ec);
+  std::vector<SweepTask> tasks;
+  for (const SweepRunPlan* p : todo) {
+    SweepTask t;
+    t.plan = p;
+    t.out_dir = p->run_dir + kTmpSuffix;
+    t.log_path = (fs::path(options.out_dir) / "logs" / (p->hash + ".log")).string();
+    t.argv = {binary, "run", p->config_path, "--out", t.out_dir, "--quiet", "--cache", cache};
+    fs::remove_all(t.out_dir, ec);  // a leftover from a killed sweep: redo the run from scratch
+    tasks.push_back(std::move(t));
+  }
   const int jobs = options.jobs > 0
                        ? options.jobs
                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   Progress bar("sweep " + spec.name, static_cast<int64_t>(todo.size()), false);
-  std::map<pid_t, const SweepRunPlan*> running;
   std::vector<std::string> failures;
-  size_t next = 0;
   int done = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
-      const SweepRunPlan* p = todo[next++];
-      const std::string log = (fs::path(options.out_dir) / "logs" / (p->hash + ".log")).string();
-      SILMOCAP_ASSIGN_OR_RETURN(pid_t pid, StartRun(*p, binary, cache, log));
-      running[pid] = p;
-    }
-    int wstatus = 0;
-    const pid_t pid = waitpid(-1, &wstatus, 0);
-    if (pid < 0) break;
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const SweepRunPlan* p = it->second;
-    running.erase(it);
-    const std::string tmp = p->run_dir + kTmpSuffix;
-    if (WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 && RunFinished(tmp)) {
-      fs::rename(tmp, p->run_dir, ec);
-      if (ec) {
-        // The same run finished elsewhere first (e.g. two sweeps over one folder): keep theirs.
-        fs::remove_all(tmp, ec);
-      }
-      ++result.ran;
-    } else {
-      ++result.failed;
-      failures.push_back(fmt::format("{} ({}; see logs/{}.log)", p->hash, p->sequence, p->hash));
-      fs::remove_all(tmp, ec);
-    }
-    ++done;
-    if (options.show_progress) bar.Update(done);
-  }
+  const std::unique_ptr<SweepBackend> backend = MakeLocalSweepBackend(jobs);
+  SILMOCAP_RETURN_IF_ERROR(
+      backend->Execute(tasks, [&](const SweepTask& t, const SweepTaskEnd& end) {
+        const SweepRunPlan* p = t.plan;
+        std::error_code e;
+        if (end.ok && RunFinished(t.out_dir)) {
+          fs::rename(t.out_dir, p->run_dir, e);
+          if (e) {
+            // The same run finished elsewhere first (e.g. two sweeps over one folder): keep
+            // theirs.
+            fs::remove_all(t.out_dir, e);
+          }
+          ++result.ran;
+        } else {
+          ++result.failed;
+          failures.push_back(fmt::format(
+              "{} ({}; {}; see logs/{}.log)", p->hash, p->sequence, end.detail, p->hash));
+          fs::remove_all(t.out_dir, e);
+        }
+        ++done;
+        if (options.show_progress) bar.Update(done);
+      }));
   bar.Finish();
   SILMOCAP_RETURN_IF_ERROR(AggregateSweep(spec, options.out_dir));
   if (!failures.empty()) {

@@ -179,6 +179,26 @@ double VideoFrameRate(const std::string& path) {
   }
 }
 
+Status WritePosesAndBvh(const std::vector<SolvedFrame>& solved,
+                        const BodyDimensions& body,
+                        double fps,
+                        const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  if (solved.empty()) return InvalidArgument("write outputs: no solved frames");
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) return Internal("{}: cannot create directory ({})", out_dir, ec.message());
+  SILMOCAP_ASSIGN_OR_RETURN(auto poses,
+                            AtomicFileWriter::Open((fs::path(out_dir) / "poses.jsonl").string()));
+  for (const SolvedFrame& f : solved) SILMOCAP_RETURN_IF_ERROR(poses->WriteLine(ToJsonLine(f)));
+  SILMOCAP_RETURN_IF_ERROR(poses->Commit());
+  // The camera frame is y-up and metric, so it is a valid BVH world as it stands.
+  std::vector<SkeletonPose> skeletons;
+  skeletons.reserve(solved.size());
+  for (const SolvedFrame& f : solved) skeletons.push_back(ToSkeleton(f.params));
+  return WriteModelBvh((fs::path(out_dir) / "motion.bvh").string(), skeletons, body, fps);
+}
+
 Status WriteSolveOutputs(FrameSource& source,
                          const std::vector<Frame2d>& frames,
                          const std::vector<SolvedFrame>& solved,
@@ -192,23 +212,9 @@ Status WriteSolveOutputs(FrameSource& source,
     return InvalidArgument(
         "write outputs: {} 2D frames but {} solved frames", frames.size(), solved.size());
   }
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) return Internal("{}: cannot create directory ({})", out_dir, ec.message());
-
-  SILMOCAP_ASSIGN_OR_RETURN(auto poses,
-                            AtomicFileWriter::Open((fs::path(out_dir) / "poses.jsonl").string()));
-  for (const SolvedFrame& f : solved) SILMOCAP_RETURN_IF_ERROR(poses->WriteLine(ToJsonLine(f)));
-  SILMOCAP_RETURN_IF_ERROR(poses->Commit());
-
-  // The camera frame is y-up and metric, so it is a valid BVH world as it stands.
-  std::vector<SkeletonPose> skeletons;
-  skeletons.reserve(solved.size());
-  for (const SolvedFrame& f : solved) skeletons.push_back(ToSkeleton(f.params));
-  SILMOCAP_RETURN_IF_ERROR(WriteModelBvh(
-      (fs::path(out_dir) / "motion.bvh").string(), skeletons, options.lift3d.body, fps));
-
+  SILMOCAP_RETURN_IF_ERROR(WritePosesAndBvh(solved, options.lift3d.body, fps, out_dir));
   if (!write_overlays) return Status::Ok();
+  std::error_code ec;
   const fs::path overlay_dir = fs::path(out_dir) / "overlays";
   fs::create_directories(overlay_dir, ec);
   if (ec) return Internal("{}: cannot create directory ({})", overlay_dir.string(), ec.message());

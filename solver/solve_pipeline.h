@@ -88,6 +88,12 @@ StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& fr
 // count frames), or 0 when `path` is not a readable video or declares none.
 double VideoFrameRate(const std::string& path);
 
+// Writes `solved` as out_dir/poses.jsonl and out_dir/motion.bvh (created; atomic) at `fps`.
+Status WritePosesAndBvh(const std::vector<SolvedFrame>& solved,
+                        const BodyDimensions& body,
+                        double fps,
+                        const std::string& out_dir);
+
 // Writes poses.jsonl, motion.bvh, overlays/NNNNNN.png and contact_sheet.png into `out_dir`
 // (created). Overlays re-read `source` from the start, streaming. Files are written atomically.
 Status WriteSolveOutputs(FrameSource& source,

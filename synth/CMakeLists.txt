@@ -12,6 +12,7 @@ silmocap_add_library(silmocap_synth
     render_frame.cc
     render_options.cc
     render_sequence.cc
+    sequence_file.cc
     shading.cc
   DEPS silmocap_core
   PRIVATE_DEPS embree OpenImageIO::OpenImageIO TBB::tbb nlohmann_json::nlohmann_json yaml-cpp

@@ -12,6 +12,7 @@
 
 #include "core/frame_records.h"
 #include "core/image_io.h"
+#include "synth/sequence_file.h"
 
 namespace silmocap {
 namespace {
@@ -187,6 +188,52 @@ TEST(RenderSequence, RendersShippedWalkAndRejectsFramesOutsideTheClip) {
   auto bad = RenderSequence(o, OutDir("walk_bad"));
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.status().code(), StatusCode::kOutOfRange);
+}
+
+// The reader of sequence.json gives back what the render used: the camera (against the camera
+// the renderer fitted, recomputed here from the same clip), the body and the rates.
+TEST(ReadRenderedSequence, ReadsBackTheRendersCameraBodyAndRates) {
+  const std::string dir = OutDir("read_back");
+  RenderOptions o = SmallOptions();
+  o.body_perturb = 0.2;
+  const MotionClip clip = HandClip(3);
+  ASSERT_TRUE(RenderClip(clip, o, dir).ok());
+  StatusOr<RenderedSequence> s = ReadRenderedSequence(dir);
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_EQ(s->frames, 3);
+  EXPECT_DOUBLE_EQ(s->fps, 25.0);
+  EXPECT_DOUBLE_EQ(s->source_fps, 120.0);
+  EXPECT_EQ(s->source_path, "hand-built");
+  EXPECT_EQ(s->seed, 11u);
+  const BodyDimensions body = RenderBody(o);
+  EXPECT_EQ(s->body.length_m, body.length_m);
+  EXPECT_EQ(s->body.diameter_m, body.diameter_m);
+  EXPECT_DOUBLE_EQ(s->body_perturb, 0.2);
+  StatusOr<CameraRig> rig = MakeCameraRig(clip.poses, body, o.camera);
+  ASSERT_TRUE(rig.ok());
+  EXPECT_EQ(s->camera.width_px, 160);
+  EXPECT_EQ(s->camera.type, CameraType::kOrthographic);
+  EXPECT_DOUBLE_EQ(s->camera.scale_px_per_m, rig->camera.scale_px_per_m);
+  const glm::dvec3 p(0.3, 1.2, -0.4);
+  EXPECT_NEAR(
+      glm::length(s->camera.CameraFromWorld(p) - rig->camera.CameraFromWorld(p)), 0.0, 1e-12);
+  EXPECT_EQ(s->MaskPath(2), dir + "/masks/000002.png");
+}
+
+TEST(ReadRenderedSequence, MalformedFileNamesTheKey) {
+  const std::string dir = OutDir("read_bad");
+  ASSERT_TRUE(RenderClip(HandClip(1), SmallOptions(), dir).ok());
+  nlohmann::json j = nlohmann::json::parse(Slurp(dir + "/sequence.json"));
+  j["camera"]["width_px"] = "wide";
+  std::ofstream(dir + "/sequence.json") << j.dump();
+  StatusOr<RenderedSequence> s = ReadRenderedSequence(dir);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.status().message().find("sequence.json: camera.width_px: expected an integer"),
+            std::string::npos)
+      << s.status().message();
+  std::ofstream(dir + "/sequence.json") << "{not json";
+  EXPECT_FALSE(ReadRenderedSequence(dir).ok());
+  EXPECT_FALSE(ReadRenderedSequence(OutDir("read_missing")).ok());
 }
 
 }  // namespace

@@ -1,0 +1,29 @@
+// The render cache of `run`, `sweep` and `gate`: a config's render (synth/render_sequence.h)
+// lives in <cache>/<RenderHash> and is made once, whoever asks first.
+#pragma once
+
+#include <string>
+
+#include "core/status.h"
+#include "experiments/config.h"
+
+namespace silmocap {
+
+// Renders `config` into the cache unless an entry with its RenderHash exists. Concurrent callers
+// for the same hash render into private temporary folders; the first rename into place wins and
+// the others discard their copy. `cache_dir` "" = <source_dir>/results/cache. Returns the cache
+// entry's folder; *was_cached (may be null) says whether it already existed.
+StatusOr<std::string> EnsureRender(const ExperimentConfig& config,
+                                   const std::string& cache_dir,
+                                   const std::string& source_dir,
+                                   bool show_progress,
+                                   bool* was_cached = nullptr);
+
+// A config path as given, or relative to `source_dir` when it does not exist as given (configs
+// name data/ paths relative to the repository root).
+std::string ResolveDataPath(const std::string& path, const std::string& source_dir);
+
+// `source_dir`, or the compiled-in source directory when it is empty.
+std::string SourceOr(const std::string& source_dir);
+
+}  // namespace silmocap

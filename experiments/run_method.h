@@ -1,0 +1,67 @@
+// The methods `run` compares (experiments/run_experiment.h). Each is one RunMethod in a file of
+// its own (experiments/method_*.cc), listed once in experiments/run_methods.cc: adding a method is
+// a new file and one line there. Every method sees the same rendered clip, the same shared 2D
+// pass and the same key frames, and is scored the same way.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/body_model.h"
+#include "core/frame_records.h"
+#include "core/status.h"
+#include "core/user_inputs.h"
+#include "eval/simulated_user.h"
+#include "experiments/config.h"
+#include "solver/solve_pipeline.h"
+
+namespace silmocap {
+
+// What a method may use: the truth only through the simulated users it runs.
+struct MethodContext {
+  const ExperimentConfig& config;
+  const std::vector<FrameTruth>& truth;
+  const BodyDimensions& true_body;           // the body the renderer drew
+  const std::vector<Frame2d>& frames2d;      // the shared 2D pass (orientation prior applied)
+  const std::vector<int>& keyframe_indices;  // into frames2d
+  const std::vector<int>& key_frames;        // their frame numbers
+  // The simulated user's orientation and direction statements on the key frames (what the
+  // paper's user gives before any joint is corrected), and their counts.
+  const UserInputs& statements;
+  const InputCounts& statement_counts;
+  const SimulatedUserOptions& user;
+};
+
+// What a method returns: one SolvedFrame per frame of the clip, in order, and the inputs it took.
+struct MethodOutput {
+  std::vector<SolvedFrame> solved;
+  InputCounts counts;
+  UserInputs inputs;  // what the (simulated) user stated; written as inputs_<name>.yaml
+};
+
+class RunMethod {
+ public:
+  virtual ~RunMethod() = default;
+  // The method's key in summary.json ("methods.<name>"), frames.csv and file names.
+  virtual std::string_view name() const = 0;
+  // True when the method's 2D input is the shared automatic 2D pass (its time counts as the
+  // method's solver time and its silhouettes are scored); false for the manual baseline.
+  virtual bool uses_2d_pass() const { return true; }
+  virtual StatusOr<MethodOutput> Run(const MethodContext& context) const = 0;
+};
+
+// Every method of a run, in the order of summary.json and the tables.
+std::vector<std::unique_ptr<RunMethod>> MakeRunMethods();
+
+// The method whose outputs (poses.jsonl, motion.bvh, overlays) are the run's own, at the top of
+// its folder.
+inline constexpr std::string_view kPrimaryMethod = "ours";
+
+// The methods (experiments/method_*.cc).
+std::unique_ptr<RunMethod> MakeOursAutoMethod();
+std::unique_ptr<RunMethod> MakeOursMethod();
+std::unique_ptr<RunMethod> MakeTaylorMethod();
+
+}  // namespace silmocap
