@@ -103,6 +103,30 @@ StatusOr<NearerEnd> ParseNearerEnd(std::string_view name) {
   return InvalidArgument("nearer_end '{}': must be proximal or distal", name);
 }
 
+std::string_view FrameStatusName(FrameStatus s) {
+  switch (s) {
+    case FrameStatus::kOk:
+      return "ok";
+    case FrameStatus::kNoPerformer:
+      return "no_performer";
+    case FrameStatus::kInterpolated:
+      return "interpolated";
+    case FrameStatus::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+StatusOr<FrameStatus> ParseFrameStatus(std::string_view name) {
+  for (FrameStatus s : {FrameStatus::kOk,
+                        FrameStatus::kNoPerformer,
+                        FrameStatus::kInterpolated,
+                        FrameStatus::kFailed}) {
+    if (name == FrameStatusName(s)) return s;
+  }
+  return DataLoss("status '{}': expected ok, no_performer, interpolated or failed", name);
+}
+
 std::string ToJsonLine(const FrameTruth& t) {
   json o;
   o["frame"] = t.frame;
@@ -127,7 +151,7 @@ std::string ToJsonLine(const FrameTruth& t) {
 std::string ToJsonLine(const SolvedFrame& f) {
   json o;
   o["frame"] = f.frame;
-  o["status"] = f.status;
+  o["status"] = std::string(FrameStatusName(f.status));
   o["keyframe"] = f.keyframe;
   o["joints2d"] = Joints2d(f.joints2d);
   o["joints3d"] = Joints3d(f.joints3d);
@@ -199,7 +223,9 @@ StatusOr<SolvedFrame> ParseSolvedFrame(const std::string& line, const std::strin
     return DataLoss("{}: 'frame', 'status' or 'keyframe' has the wrong type", where);
   }
   f.frame = o["frame"].get<int>();
-  f.status = o["status"].get<std::string>();
+  StatusOr<FrameStatus> status = ParseFrameStatus(o["status"].get<std::string>());
+  if (!status.ok()) return status.status().WithContext(where);
+  f.status = *status;
   f.keyframe = o["keyframe"].get<bool>();
   SILMOCAP_RETURN_IF_ERROR(ReadJoints2d(o["joints2d"], &f.joints2d, where));
   SILMOCAP_RETURN_IF_ERROR(ReadJoints3d(o["joints3d"], &f.joints3d, where));

@@ -49,10 +49,18 @@ struct SegmentEstimate {
   bool occluded = false;
 };
 
+// The status of one solved frame, written in files as its name:
+//   ok            fitted in 2D (and, on a key frame, lifted to 3D);
+//   no_performer  no performer was found on the frame (a per-frame status, not an error);
+//   interpolated  between key frames: the pose is interpolated from them;
+//   failed        the 3D lift rejected the frame's 2D pose.
+enum class FrameStatus { kOk, kNoPerformer, kInterpolated, kFailed };
+std::string_view FrameStatusName(FrameStatus s);  // "ok" | "no_performer" | ...
+StatusOr<FrameStatus> ParseFrameStatus(std::string_view name);
+
 struct SolvedFrame {
   int frame = 0;
-  // "ok", "no_performer", "interpolated" (between key frames), "failed".
-  std::string status = "ok";
+  FrameStatus status = FrameStatus::kOk;
   bool keyframe = false;
   std::array<glm::dvec2, kNumJoints> joints2d{};
   std::array<glm::dvec3, kNumJoints> joints3d{};

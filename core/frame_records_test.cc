@@ -62,7 +62,7 @@ TEST(FrameTruth, JsonRoundTripIsExact) {
 TEST(SolvedFrame, JsonRoundTrip) {
   SolvedFrame f;
   f.frame = 7;
-  f.status = "interpolated";
+  f.status = FrameStatus::kInterpolated;
   f.keyframe = true;
   f.params.v[4] = 91.5;
   f.joints2d[3] = {10.25, 20.5};
@@ -74,7 +74,7 @@ TEST(SolvedFrame, JsonRoundTrip) {
   const StatusOr<SolvedFrame> back = ParseSolvedFrame(ToJsonLine(f), "poses.jsonl:1");
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(back->frame, 7);
-  EXPECT_EQ(back->status, "interpolated");
+  EXPECT_EQ(back->status, FrameStatus::kInterpolated);
   EXPECT_TRUE(back->keyframe);
   EXPECT_EQ(back->params.v, f.params.v);
   EXPECT_EQ(back->joints2d, f.joints2d);

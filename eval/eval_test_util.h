@@ -55,7 +55,7 @@ inline FrameTruth TruthOf(int frame, const PoseParams& params, const BodyDimensi
 inline SolvedFrame PerfectSolve(const FrameTruth& t, bool keyframe = true) {
   SolvedFrame f;
   f.frame = t.frame;
-  f.status = keyframe ? "ok" : "interpolated";
+  f.status = keyframe ? FrameStatus::kOk : FrameStatus::kInterpolated;
   f.keyframe = keyframe;
   f.joints2d = t.joints2d;
   f.joints3d = t.joints3d;

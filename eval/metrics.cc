@@ -76,9 +76,10 @@ FrameSamples MeasureFrame(const FrameTruth& t,
   FrameMetrics& row = fs.row;
   row.frame = t.frame;
   row.keyframe = s != nullptr && s->keyframe;
-  row.status = s != nullptr ? s->status : "missing";
+  row.status = s != nullptr ? std::string(FrameStatusName(s->status)) : "missing";
   row.time_ms = s != nullptr ? s->time_ms : kNaN;
-  fs.scored = s != nullptr && s->status != "no_performer" && s->status != "failed" && AllFinite(*s);
+  fs.scored = s != nullptr && s->status != FrameStatus::kNoPerformer &&
+              s->status != FrameStatus::kFailed && AllFinite(*s);
   row.scored = fs.scored;
   if (!fs.scored) {
     row.joint2d_err_px = row.joint2d_err_pct_height = row.angle2d_err_deg = row.mpjae_deg =
@@ -207,7 +208,8 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
     }
     if (!f.scored) {
       ++m.missed_frames;
-      if (f.solved != nullptr && f.solved->status == "no_performer") ++m.no_performer_frames;
+      if (f.solved != nullptr && f.solved->status == FrameStatus::kNoPerformer)
+        ++m.no_performer_frames;
       continue;
     }
     ++m.scored_frames;

@@ -109,7 +109,7 @@ struct SubsetMetrics {
 struct FrameMetrics {
   int frame = 0;
   bool keyframe = false;
-  std::string status;  // the SolvedFrame status, "missing" when there is none
+  std::string status;  // FrameStatusName of the solved frame, "missing" when there is none
   bool scored = false;
   double joint2d_err_px = 0.0;          // mean over the 15 joints
   double joint2d_err_pct_height = 0.0;  // same in % of the image height of the body

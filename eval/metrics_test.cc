@@ -137,7 +137,7 @@ TEST(ComputeSequenceMetrics, PckOnConstructedOffsetsAndMissedFrame) {
   s0.joints2d[3].y -= 17.0;  // within 10% only
   s0.joints2d[4].x += 30.0;  // outside both
   SolvedFrame s1 = PerfectSolve(t1);
-  s1.status = "no_performer";
+  s1.status = FrameStatus::kNoPerformer;
   auto m = ComputeSequenceMetrics({t0, t1}, {s0, s1}, body);
   ASSERT_TRUE(m.ok());
   // The missed frame's 15 joints stay in the denominator as incorrect.

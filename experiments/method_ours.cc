@@ -20,7 +20,7 @@ class OursMethod : public RunMethod {
     automatic.reserve(c.keyframe_indices.size());
     for (int i : c.keyframe_indices) {
       const Frame2d& f = c.frames2d[i];
-      if (f.status == "ok") {
+      if (f.status == FrameStatus::kOk) {
         StatusOr<Pose2d> sided =
             PerformerSidedForLift(f.pose, c.statements.At(f.frame), c.config.solver.lift3d);
         if (sided.ok()) {

@@ -108,7 +108,7 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
   // Fit2dOptions::orientation_prior: the orientation the user states (known only now, after the
   // key frames) is applied to the finished 2D fits, as Solve2dSequence does for `solve --inputs`.
   for (Frame2d& f : pass.frames) {
-    if (f.status == "ok") {
+    if (f.status == FrameStatus::kOk) {
       ApplyOrientationPrior(statements.OrientationAt(f.frame), config.solver.fit2d, &f.pose);
     }
   }

@@ -24,7 +24,7 @@ StatusOr<TaylorBaselineResult> RunTaylorBaseline(const std::vector<Frame2d>& fra
   std::vector<Frame2d> frames = frames2d;
   for (size_t k = 0; k < keyframe_indices.size(); ++k) {
     Frame2d& f = frames[keyframe_indices[k]];
-    f.status = "ok";
+    f.status = FrameStatus::kOk;
     f.pose = clicked.poses[k];
     // A person's clicking time is not solver time; the baseline's solver time is the lift only.
     f.time_ms = 0.0;

@@ -42,7 +42,7 @@ ImageRgb8 DrawOverlay(const ImageRgb8& frame,
   }
   cv::Mat m = View(out);
   const int thickness = std::max(1, frame.height / 240);
-  if (solved.status != "no_performer" && solved.status != "failed") {
+  if (solved.status != FrameStatus::kNoPerformer && solved.status != FrameStatus::kFailed) {
     for (int i = 0; i < kNumSegments; ++i) {
       const Segment s = SegmentAt(i);
       const glm::dvec2 a = solved.joints2d[Index(ProximalJoint(s))];
@@ -63,8 +63,10 @@ ImageRgb8 DrawOverlay(const ImageRgb8& frame,
                  cv::LINE_AA);
     }
   }
-  const std::string caption =
-      fmt::format("frame {} {}{}", solved.frame, solved.status, solved.keyframe ? " (key)" : "");
+  const std::string caption = fmt::format("frame {} {}{}",
+                                          solved.frame,
+                                          FrameStatusName(solved.status),
+                                          solved.keyframe ? " (key)" : "");
   cv::putText(m,
               caption,
               cv::Point(8, 8 + 14 * thickness),

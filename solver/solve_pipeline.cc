@@ -69,7 +69,7 @@ StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source,
     result.box = s.box;
     result.silhouette_area_px = s.area_px;
     if (!s.performer_found) {
-      result.status = "no_performer";
+      result.status = FrameStatus::kNoPerformer;
     } else {
       StatusOr<Pose2d> pose = FitPose2d(s.mask, options.fit2d);
       if (pose.ok()) {
@@ -78,7 +78,8 @@ StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source,
           ApplyOrientationPrior(inputs->OrientationAt(index), options.fit2d, &result.pose);
         }
       } else if (pose.status().code() == StatusCode::kFailedPrecondition) {
-        result.status = "no_performer";  // the fit found nothing to fit: a per-frame status
+        result.status =
+            FrameStatus::kNoPerformer;  // the fit found nothing to fit: a per-frame status
       } else {
         return pose.status().WithContext(fmt::format("{} frame {}", source.description(), index));
       }
@@ -97,7 +98,7 @@ std::vector<int> SelectKeyframes(const std::vector<Frame2d>& frames,
                                  const KeyframeOptions& options) {
   std::vector<KeyframeCandidate> c(frames.size());
   for (size_t i = 0; i < frames.size(); ++i) {
-    c[i].usable = frames[i].status == "ok";
+    c[i].usable = frames[i].status == FrameStatus::kOk;
     for (const SegmentEstimate& e : frames[i].pose.segments)
       c[i].occluded_count += e.occluded ? 1 : 0;
     c[i].score = frames[i].pose.score;
@@ -115,14 +116,14 @@ StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& fr
   for (int i = 0; i < n; ++i) {
     out[i].frame = frames[i].frame;
     out[i].status = frames[i].status;
-    out[i].fit_score = frames[i].status == "ok" ? frames[i].pose.score : 0.0;
+    out[i].fit_score = frames[i].status == FrameStatus::kOk ? frames[i].pose.score : 0.0;
     out[i].time_ms = frames[i].time_ms;
   }
   // Key frames: the Taylor lift with the inputs in effect there (Sec. 3.4).
   std::vector<int> lifted;
   for (int k : keyframes) {
     if (k < 0 || k >= n) return OutOfRange("key frame {}: outside the {} solved frames", k, n);
-    if (frames[k].status != "ok") continue;
+    if (frames[k].status != FrameStatus::kOk) continue;
     const auto start = std::chrono::steady_clock::now();
     StatusOr<Lift3dResult> r = LiftTo3d(frames[k].pose, inputs.At(frames[k].frame), options.lift3d);
     SolvedFrame& f = out[k];
@@ -130,10 +131,10 @@ StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& fr
     f.time_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!r.ok()) {
-      f.status = "failed";
+      f.status = FrameStatus::kFailed;
       continue;
     }
-    f.status = "ok";
+    f.status = FrameStatus::kOk;
     f.params = r->params;
     f.joints3d = r->joints3d;
     f.joints2d = r->joints2d;
@@ -159,8 +160,8 @@ StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& fr
       // Inverse of the lift's pelvis placement (u = s X, v = -s Y, Eq. 4).
       f.joints2d[j] = glm::dvec2(f.scale * f.joints3d[j].x, -f.scale * f.joints3d[j].y);
     }
-    if (frames[i].status == "ok") {
-      f.status = "interpolated";
+    if (frames[i].status == FrameStatus::kOk) {
+      f.status = FrameStatus::kInterpolated;
       const EffectiveInputs in = inputs.At(frames[i].frame);
       f.segments =
           ToPerformerSided(frames[i].pose, in.orientation, f.params.torso_yaw_deg()).segments;

@@ -42,8 +42,8 @@ const OptionTable<SolverOptions>& SolverOptionsTable();
 // Result of the 2D pass for one frame.
 struct Frame2d {
   int frame = 0;
-  std::string status = "ok";  // "ok" | "no_performer"
-  Pose2d pose;                // valid when status == "ok"
+  FrameStatus status = FrameStatus::kOk;  // kOk | kNoPerformer
+  Pose2d pose;                            // valid when status == kOk
   BoundingBox box;
   int silhouette_area_px = 0;
   double time_ms = 0.0;  // background + silhouette + fit time for this frame

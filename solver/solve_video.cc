@@ -45,7 +45,8 @@ StatusOr<std::vector<int>> KeyframesWithUserJoints(const std::vector<Frame2d>& f
                         entry.frame,
                         static_cast<int>(frames.size()) - 1);
     }
-    if (!entry.joints_px.empty() && frames[entry.frame].status == "ok") keys.push_back(entry.frame);
+    if (!entry.joints_px.empty() && frames[entry.frame].status == FrameStatus::kOk)
+      keys.push_back(entry.frame);
   }
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
@@ -84,7 +85,7 @@ StatusOr<VideoSolveSummary> SolveVideo(
 
   double fit_ms = 0.0;
   for (const Frame2d& f : frames) {
-    summary.no_performer_frames += f.status == "no_performer" ? 1 : 0;
+    summary.no_performer_frames += f.status == FrameStatus::kNoPerformer ? 1 : 0;
     fit_ms += f.time_ms;
   }
   summary.frames = static_cast<int>(frames.size());

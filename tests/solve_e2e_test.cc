@@ -88,7 +88,7 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
   StatusOr<std::vector<Frame2d>> frames =
       Solve2dSequence(**source, options, {}, [&](int, const ImageGray8& mask, const Frame2d& f) {
         ++observed;
-        if (f.status == "ok") {
+        if (f.status == FrameStatus::kOk) {
           EXPECT_FALSE(mask.empty());
         }
       });
@@ -115,8 +115,8 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
     for (Segment s : kLimbSegments) clear = clear && t.segments[Index(s)].visible_fraction > 0.9;
     if (!clear && !score_all) continue;
     ++unoccluded;
-    if ((*frames)[i].status != "ok") {
-      std::printf("frame %zu: %s\n", i, (*frames)[i].status.c_str());
+    if ((*frames)[i].status != FrameStatus::kOk) {
+      std::printf("frame %zu: %s\n", i, std::string(FrameStatusName((*frames)[i].status)).c_str());
       continue;
     }
     ++fitted;
@@ -159,7 +159,7 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
   std::vector<double> errors3d;
   for (int k : keys) {
     EXPECT_TRUE((*solved)[k].keyframe);
-    if ((*solved)[k].status != "ok") continue;
+    if ((*solved)[k].status != FrameStatus::kOk) continue;
     const FrameTruth& t = (*truth)[k];
     const glm::dvec3 pa = (*solved)[k].joints3d[Index(Joint::kPelvis)];
     const glm::dvec3 pb = t.joints3d[Index(Joint::kPelvis)];
