@@ -5,6 +5,7 @@ silmocap_add_library(silmocap_core
     bvh.cc
     bvh_writer.cc
     camera.cc
+    file_io.cc
     frame_records.cc
     image_io.cc
     library_versions.cc
@@ -27,6 +28,7 @@ silmocap_add_test(silmocap_core_test
     bvh_test.cc
     bvh_writer_test.cc
     camera_test.cc
+    file_io_test.cc
     frame_records_test.cc
     image_io_test.cc
     orientation_test.cc

@@ -1,9 +1,10 @@
-// BVH parsing speed (issue 2, part 5: "BVH parse (MB/s)").
+// BVH parsing speed (MB/s).
 #include <string>
 
 #include <benchmark/benchmark.h>
 
 #include "core/bvh.h"
+#include "core/file_io.h"
 #include "core/frame_records.h"
 
 namespace silmocap {

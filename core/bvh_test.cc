@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "core/file_io.h"
 #include "core/frame_records.h"
 
 namespace silmocap {

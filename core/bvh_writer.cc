@@ -8,6 +8,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "core/bvh.h"
+#include "core/file_io.h"
 #include "core/frame_records.h"
 
 namespace silmocap {

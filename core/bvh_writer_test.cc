@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/bvh.h"
+#include "core/file_io.h"
 #include "core/frame_records.h"
 
 namespace silmocap {

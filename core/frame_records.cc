@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_io.h"
+
 namespace silmocap {
 namespace {
 
@@ -257,56 +259,6 @@ StatusOr<std::vector<FrameTruth>> ReadTruthFile(const std::string& path) {
 
 StatusOr<std::vector<SolvedFrame>> ReadPosesFile(const std::string& path) {
   return ReadLines<SolvedFrame>(path, ParseSolvedFrame);
-}
-
-StatusOr<std::unique_ptr<AtomicFileWriter>> AtomicFileWriter::Open(const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) return NotFound("{}: cannot create ({})", tmp, std::strerror(errno));
-  return std::unique_ptr<AtomicFileWriter>(new AtomicFileWriter(path, f));
-}
-
-AtomicFileWriter::~AtomicFileWriter() {
-  if (file_ != nullptr) std::fclose(file_);
-  if (!committed_) {
-    std::error_code ec;
-    std::filesystem::remove(path_ + ".tmp", ec);
-  }
-}
-
-Status AtomicFileWriter::Write(const std::string& text) {
-  if (file_ == nullptr) return FailedPrecondition("{}: already committed", path_);
-  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) {
-    return Internal("{}: write failed ({})", path_ + ".tmp", std::strerror(errno));
-  }
-  return Status::Ok();
-}
-
-Status AtomicFileWriter::Commit() {
-  if (file_ == nullptr) return FailedPrecondition("{}: already committed", path_);
-  const bool flushed = std::fflush(file_) == 0;
-  std::fclose(file_);
-  file_ = nullptr;
-  if (!flushed) return Internal("{}: flush failed", path_ + ".tmp");
-  std::error_code ec;
-  std::filesystem::rename(path_ + ".tmp", path_, ec);
-  if (ec) return Internal("{}: rename failed ({})", path_, ec.message());
-  committed_ = true;
-  return Status::Ok();
-}
-
-Status WriteFileAtomic(const std::string& path, const std::string& contents) {
-  SILMOCAP_ASSIGN_OR_RETURN(auto writer, AtomicFileWriter::Open(path));
-  SILMOCAP_RETURN_IF_ERROR(writer->Write(contents));
-  return writer->Commit();
-}
-
-StatusOr<std::string> ReadFileToString(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return NotFound("{}: cannot open ({})", path, std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 }  // namespace silmocap

@@ -81,26 +81,4 @@ StatusOr<SolvedFrame> ParseSolvedFrame(const std::string& line, const std::strin
 StatusOr<std::vector<FrameTruth>> ReadTruthFile(const std::string& path);
 StatusOr<std::vector<SolvedFrame>> ReadPosesFile(const std::string& path);
 
-// Writes a text file line by line to `path.tmp` and renames it to `path` on Commit(), so that a
-// crash never leaves a half-written result file. Destroying an uncommitted writer removes the
-// temporary file.
-class AtomicFileWriter {
- public:
-  static StatusOr<std::unique_ptr<AtomicFileWriter>> Open(const std::string& path);
-  ~AtomicFileWriter();
-  Status Write(const std::string& text);
-  Status WriteLine(const std::string& line) { return Write(line + "\n"); }
-  Status Commit();
-
- private:
-  AtomicFileWriter(std::string path, std::FILE* file) : path_(std::move(path)), file_(file) {}
-  std::string path_;
-  std::FILE* file_ = nullptr;
-  bool committed_ = false;
-};
-
-// Writes a whole file atomically (temporary file, then rename).
-Status WriteFileAtomic(const std::string& path, const std::string& contents);
-StatusOr<std::string> ReadFileToString(const std::string& path);
-
 }  // namespace silmocap

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/file_io.h"
+
 namespace silmocap {
 namespace {
 
@@ -121,25 +123,6 @@ TEST(ParseFrameTruth, WrongTypesAreErrors) {
   const StatusOr<FrameTruth> t = ParseFrameTruth(line, "t.jsonl:9");
   ASSERT_FALSE(t.ok());
   EXPECT_EQ(t.status().message().rfind("t.jsonl:9", 0), 0u) << t.status().message();
-}
-
-TEST(AtomicFileWriter, UncommittedWriterLeavesNoFile) {
-  const std::string path = TempPath("atomic.txt");
-  std::remove(path.c_str());
-  {
-    auto w = AtomicFileWriter::Open(path);
-    ASSERT_TRUE(w.ok());
-    ASSERT_TRUE((*w)->WriteLine("half").ok());
-  }
-  EXPECT_FALSE(ReadFileToString(path).ok());
-  EXPECT_FALSE(ReadFileToString(path + ".tmp").ok());
-  auto w = AtomicFileWriter::Open(path);
-  ASSERT_TRUE(w.ok());
-  ASSERT_TRUE((*w)->WriteLine("whole").ok());
-  ASSERT_TRUE((*w)->Commit().ok());
-  EXPECT_EQ(ReadFileToString(path).value(), "whole\n");
-  EXPECT_FALSE((*w)->Commit().ok());
-  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "core/file_io.h"
 #include "core/frame_records.h"
 
 namespace silmocap {

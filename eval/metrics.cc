@@ -1,4 +1,4 @@
-// Metrics of issue 4 part 3. See metrics.h for the conventions (frame matching, misses, "% of
+// The accuracy metrics. See metrics.h for the conventions (frame matching, misses, "% of
 // height", NaN for empty statistics).
 #include "eval/metrics.h"
 

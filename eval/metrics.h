@@ -1,4 +1,4 @@
-// Accuracy metrics of a solved sequence against the renderer's ground truth (issue 4 part 3).
+// Accuracy metrics of a solved sequence against the renderer's ground truth.
 // Uses core types only, so any method (ours, ours without corrections, the Taylor baseline) is
 // scored the same way.
 //

@@ -7,12 +7,12 @@
 //     whose true class (FrameTruth::orientation) differs from the previous key frame's (1 input
 //     each). The paper: "the orientation of the body does not change during the whole video" ->
 //     1 input for the walk; "changes 7 times" -> 7 for the dance. (The paper's dance sum counts
-//     the changes without a separate initial statement; we always count the first key frame, as
-//     issue 4 asks, so a dance with 7 class changes would give 8 here. The paper's dance sum is
-//     also internally inconsistent: "8 user inputs are needed" for occluded parts, then
-//     "44 + 7 + 8 = 59" but "7 user interactions ... for the highly occluded segments".)
-//     Changes between key frames that revert before the next key frame are invisible to the
-//     user and not counted.
+//     the changes without a separate initial statement; we always count the first key frame (a user
+//     must state the class once before any change can be stated), so a dance with 7 class changes
+//     would give 8 here. The paper's dance sum is also internally inconsistent: "8 user inputs are
+//     needed" for occluded parts, then "44 + 7 + 8 = 59" but "7 user interactions ... for the
+//     highly occluded segments".) Changes between key frames that revert before the next key frame
+//     are invisible to the user and not counted.
 //
 //  2. Foreshortening direction (Sec. 3.4.1: Eq. 5 leaves the sign of dZ open, "we do not know
 //     whether a segment on the image is in the front or at the rear"). On a key frame a segment

@@ -78,7 +78,7 @@ struct TaylorClicks {
   InputCounts counts;  // joints = 14 x key frames; total = joints + directions (see InputCounts)
 };
 
-// The Taylor-style manual baseline's user (issue 4 part 2).
+// The Taylor-style manual baseline's user.
 StatusOr<TaylorClicks> SimulateTaylorClicks(const std::vector<FrameTruth>& truth,
                                             const std::vector<int>& keyframes,
                                             const BodyDimensions& true_body,

@@ -1,4 +1,4 @@
-// Provenance of a run (issue 4 part 4): the source revision and the library versions the binary
+// Provenance of a run: the source revision and the library versions the binary
 // was built against, written into every config.resolved.yaml.
 #pragma once
 

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/file_io.h"
 #include "core/frame_records.h"
 #include "core/option_table.h"
 #include "core/text_parse.h"

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_io.h"
 #include "core/frame_records.h"
 #include "experiments/build_info.h"
 #include "experiments/config.h"

@@ -1,4 +1,4 @@
-// The accuracy regression gate (issue 5 part 3): `silmocap gate [--update] [--set key=value]`.
+// The accuracy regression gate: `silmocap gate [--update] [--set key=value]`.
 //
 // results/golden/ holds, per gate config NAME: NAME.yaml (a cheap experiment: ~20-40 frames of
 // 320x240) and NAME.golden.json:

@@ -12,7 +12,7 @@ class OursMethod : public RunMethod {
 
   StatusOr<MethodOutput> Run(const MethodContext& c) const override {
     // The user judges the automatic joints with the sides the solver gives them
-    // (PerformerSidedForLift, from the user's orientation and directions, the same as
+    // (LiftSidedPose, from the user's orientation and directions, the same as
     // ours_auto's): a person corrects the model the solver shows. Judging them with the true
     // sides instead left uncorrected joints on the other side once the lift relabelled them (in
     // the profile classes the estimated yaw can fall on the other side of 90 degrees).
@@ -22,7 +22,7 @@ class OursMethod : public RunMethod {
       const Frame2d& f = c.frames2d[i];
       if (f.status == FrameStatus::kOk) {
         StatusOr<Pose2d> sided =
-            PerformerSidedForLift(f.pose, c.statements.At(f.frame), c.config.solver.lift3d);
+            LiftSidedPose(f.pose, c.statements.At(f.frame), c.config.solver.lift3d);
         if (sided.ok()) {
           automatic.push_back(std::move(*sided));
           continue;
@@ -31,7 +31,7 @@ class OursMethod : public RunMethod {
       // No pose the lift would use (no performer, or a degenerate fit; the lift skips or fails
       // this key frame): the user is scored on the fit as it is, with the true sides.
       const FrameTruth& t = c.truth[i];
-      automatic.push_back(ToPerformerSided(f.pose, t.orientation, t.params.torso_yaw_deg()));
+      automatic.push_back(RelabelSidesForYaw(f.pose, t.orientation, t.params.torso_yaw_deg()));
     }
     MethodOutput out;
     SILMOCAP_ASSIGN_OR_RETURN(

@@ -1,4 +1,4 @@
-// BM_FullPipeline (issue 5 part 4): frames per second of background subtraction + silhouette +
+// BM_FullPipeline: frames per second of background subtraction + silhouette +
 // 2D fit (Sec. 3.2-3.3) on 640x480 rendered frames, on all cores. The background model and the
 // silhouette tracker carry state from frame to frame, so they run as the in-order serial stage
 // of a TBB pipeline; the 2D fit (the expensive, per-frame independent part) runs in parallel.

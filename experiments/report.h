@@ -1,4 +1,4 @@
-// `silmocap report RUNS... --out results/ACCURACY.md` (issue 4 part 5) and the run-folder reader
+// `silmocap report RUNS... --out results/ACCURACY.md` and the run-folder reader
 // shared by report, sweep aggregation and the gate: everything downstream of `run` reads only
 // run folders (summary.json), never in-process state, so runs made on other machines aggregate
 // the same way.

@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/file_io.h"
 #include "core/frame_records.h"
 #include "core/progress.h"
 #include "core/text_parse.h"

@@ -1,4 +1,4 @@
-// Parameter sweeps (issue 5 part 1): `silmocap sweep SWEEP.yaml --out DIR [--jobs N]`.
+// Parameter sweeps: `silmocap sweep SWEEP.yaml --out DIR [--jobs N]`.
 //
 // SWEEP.yaml:
 //   name: divisions

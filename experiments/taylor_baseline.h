@@ -1,4 +1,4 @@
-// The Taylor-style manual baseline (issue 4 part 2; Taylor 2000, the paper's [26]): a user clicks
+// The Taylor-style manual baseline (Taylor 2000, the paper's [26]): a user clicks
 // the 14 joints on every key frame (simulated: true 2D joints plus Gaussian click noise) and
 // states the foreshortening directions; the clicks are lifted by the same LiftTo3d as ours and
 // the frames between key frames are interpolated the same way (Lift3dSequence), so the only

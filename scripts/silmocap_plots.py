@@ -1,4 +1,4 @@
-"""Plots for silmocap sweeps and runs (issue 5 part 2), called by scripts/plots.
+"""Plots for silmocap sweeps and runs, called by scripts/plots.
 
 Inputs are folders: a sweep folder (contains sweep.csv, made by `silmocap sweep`) or a run folder
 (contains frames.csv and summary.json, made by `silmocap run`). Outputs (PNG, in --out):

@@ -29,7 +29,7 @@ ImageRgb8 ToImageRgb8(const cv::Mat& rgb) {
 
 // Sets mask[i] = 255 where the squared Euclidean RGB distance between pixel i
 // of `a` and `b` exceeds `threshold2`, else 0; `n` pixels, interleaved RGB.
-// This runs three times per frame (issue 5's >= 50 frames/s pipeline floor), so
+// This runs three times per frame (the full pipeline must keep >= 50 frames/s), so
 // it is one fused pass with OpenCV's universal intrinsics (16 pixels per step,
 // exact integer arithmetic) instead of a chain of absdiff / convertTo /
 // multiply / transform / compare passes, which measured ~2x slower here.

@@ -168,35 +168,44 @@ Bbox MaskBbox(const ImageGray8& mask) {
 // The fit's working state in normalised pixels.
 class Fitter {
  public:
-  Fitter(const BitMask& sil, const Fit2dOptions& o, double top_y, double height_px)
+  Fitter(const BitMask& sil, const Fit2dOptions& options, double top_y, double height_px)
       : sil_(sil),
-        o_(o),
-        scorer_(sil, o.use_bitpacked),
-        top_y_(top_y),
-        h_(height_px),
-        body_(Table1Body(kModelHeightM, o.torso_depth_ratio)),
-        s_(height_px / kModelHeightM) {
-    for (auto& e : seg_) e = SegmentEstimate{};
-    seg_[Index(Segment::kTorso)].angle_deg = 90.0;
-    seg_[Index(Segment::kHead)].angle_deg = 90.0;
-    for (Segment l : kLimbSegments) seg_[Index(l)].angle_deg = 270.0;
+        options_(options),
+        scorer_(sil, options.use_bitpacked),
+        top_y_px_(top_y),
+        height_px_(height_px),
+        body_(Table1Body(kModelHeightM, options.torso_depth_ratio)),
+        px_per_m_(height_px / kModelHeightM) {
+    for (auto& e : segments_) e = SegmentEstimate{};
+    segments_[Index(Segment::kTorso)].angle_deg = 90.0;
+    segments_[Index(Segment::kHead)].angle_deg = 90.0;
+    for (Segment l : kLimbSegments) segments_[Index(l)].angle_deg = 270.0;
   }
 
   Pose2d Run(Fit2dSummary* summary);
 
  private:
-  double Len(Segment seg) const { return body_.length(seg) * s_; }
+  double Len(Segment seg) const { return body_.length(seg) * px_per_m_; }
+  // The row (normalised pixels) a standing model of the silhouette's height has below the
+  // segments `above` (Table 1(a): the neck below the head, the pelvis below head and torso, the
+  // knee below head, torso and upper leg).
+  double RowBelow(std::initializer_list<Segment> above) const {
+    double length_m = 0.0;
+    for (Segment seg : above) length_m += body_.length(seg);
+    return top_y_px_ + height_px_ * length_m / body_.Height();
+  }
   Pose2d Compose() const {
-    return ComposePose2d(pelvis_, h_, seg_, width_ratio_, o_.torso_depth_ratio);
+    return ComposePose2d(pelvis_, height_px_, segments_, width_ratio_, options_.torso_depth_ratio);
   }
   std::vector<ModelRect> AllRects(const Pose2d& p) const {
     std::vector<ModelRect> out;
-    for (int i = 0; i < kNumSegments; ++i) out.push_back(SegmentRect(p, body_, s_, SegmentAt(i)));
+    for (int i = 0; i < kNumSegments; ++i)
+      out.push_back(SegmentRect(p, body_, px_per_m_, SegmentAt(i)));
     return out;
   }
   std::vector<ModelRect> Rects(const Pose2d& p, std::initializer_list<Segment> segs) const {
     std::vector<ModelRect> out;
-    for (Segment seg : segs) out.push_back(SegmentRect(p, body_, s_, seg));
+    for (Segment seg : segs) out.push_back(SegmentRect(p, body_, px_per_m_, seg));
     return out;
   }
   // Makes every segment in `fixed` static.
@@ -205,16 +214,18 @@ class Fitter {
     const Pose2d p = Compose();
     std::vector<ModelRect> rects;
     for (int i = 0; i < kNumSegments; ++i) {
-      if (frozen_[i]) rects.push_back(SegmentRect(p, body_, s_, SegmentAt(i)));
+      if (frozen_[i]) rects.push_back(SegmentRect(p, body_, px_per_m_, SegmentAt(i)));
     }
     scorer_.SetStatic(rects);
   }
-  IntervalSearchOptions AngleOpts() const { return {o_.angle_divisions, o_.min_step_angle_deg}; }
+  IntervalSearchOptions AngleOpts() const {
+    return {options_.angle_divisions, options_.min_step_angle_deg};
+  }
   IntervalSearchOptions RatioOpts(double length_px) const {
     // Algorithm 6: minimumStepRatio = 1 / length (the segment's length in pixels), unless set.
     const double step =
-        o_.min_step_ratio > 0.0 ? o_.min_step_ratio : 1.0 / std::max(length_px, 1.0);
-    return {o_.foreshortening_divisions, step};
+        options_.min_step_ratio > 0.0 ? options_.min_step_ratio : 1.0 / std::max(length_px, 1.0);
+    return {options_.foreshortening_divisions, step};
   }
   // Algorithm 1 on the angle of `seg` (moving together with `carried`, whose angles are kept
   // relative to the image, e.g. the lower leg found by contour analysis).
@@ -225,23 +236,23 @@ class Fitter {
                           bool carry_angle = false,
                           Segment carried = Segment::kHead) {
     auto score = [&](double a) {
-      seg_[Index(seg)].angle_deg = a;
-      if (carry_angle) seg_[Index(carried)].angle_deg = a;
+      segments_[Index(seg)].angle_deg = a;
+      if (carry_angle) segments_[Index(carried)].angle_deg = a;
       return scorer_.Score(Rects(Compose(), moving));
     };
     const IntervalSearchSummary r = SearchAngle(lo, hi, AngleOpts(), score);
-    seg_[Index(seg)].angle_deg = r.best_value;
-    if (carry_angle) seg_[Index(carried)].angle_deg = r.best_value;
+    segments_[Index(seg)].angle_deg = r.best_value;
+    if (carry_angle) segments_[Index(carried)].angle_deg = r.best_value;
   }
   // Algorithm 6 on the length ratio of `seg`, with `moving` drawn (the segment and whatever hangs
   // off its distal end, as in Fig. 3(d)(e)).
   void SearchSegmentRatio(Segment seg, std::initializer_list<Segment> moving) {
     auto score = [&](double r) {
-      seg_[Index(seg)].foreshortening = r;
+      segments_[Index(seg)].foreshortening = r;
       return scorer_.Score(Rects(Compose(), moving));
     };
     const IntervalSearchSummary r = SearchRatio(RatioOpts(Len(seg)), score);
-    seg_[Index(seg)].foreshortening = r.best_value;
+    segments_[Index(seg)].foreshortening = r.best_value;
   }
   double TorsoX() const;
   double TorsoRowsWidthRatio(double model_width_px) const;
@@ -251,14 +262,15 @@ class Fitter {
   void RefineTranslation(double step);
 
   const BitMask& sil_;
-  const Fit2dOptions& o_;
+  const Fit2dOptions& options_;
   Scorer scorer_;
-  double top_y_, h_;
+  double top_y_px_;   // the silhouette's top row (normalised pixels)
+  double height_px_;  // the silhouette's height (normalised pixels)
   BodyDimensions body_;
-  double s_;  // normalised pixels per metre
+  double px_per_m_;  // normalised pixels per metre of the model
   glm::dvec2 pelvis_{0.0, 0.0};
   double width_ratio_ = -1.0;
-  std::array<SegmentEstimate, kNumSegments> seg_{};
+  std::array<SegmentEstimate, kNumSegments> segments_{};
   std::array<bool, kNumSegments> frozen_{};
 };
 
@@ -268,8 +280,8 @@ class Fitter {
 // held away from the body forms its own run, one hanging against the body widens the run on one
 // side only on some rows), and use the median over those lines.
 double Fitter::TorsoX() const {
-  const int y0 = static_cast<int>(std::floor(top_y_ + h_ * 25.0 / 175.0));
-  const int y1 = static_cast<int>(std::ceil(top_y_ + h_ * 77.0 / 175.0));
+  const int y0 = static_cast<int>(std::floor(RowBelow({Segment::kHead})));
+  const int y1 = static_cast<int>(std::ceil(RowBelow({Segment::kHead, Segment::kTorso})));
   std::vector<double> mids;
   for (int y = y0; y < y1; ++y) {
     const std::vector<ScanRun> runs = RowRuns(sil_, y);
@@ -321,13 +333,13 @@ void Fitter::FitArms() {
   const Pose2d p = Compose();
   // The torso's outer edges, extended above the neck and below the pelvis as a strip along the
   // torso axis (the head is narrower than the torso, so it never reads as an arm).
-  ModelRect torso = SegmentRect(p, body_, s_, Segment::kTorso);
-  const glm::dvec2 axis = glm::normalize(Dir(seg_[Index(Segment::kTorso)].angle_deg));
-  torso.a -= axis * h_;
-  torso.b += axis * h_;
+  ModelRect torso = SegmentRect(p, body_, px_per_m_, Segment::kTorso);
+  const glm::dvec2 axis = glm::normalize(Dir(segments_[Index(Segment::kTorso)].angle_deg));
+  torso.a -= axis * height_px_;
+  torso.b += axis * height_px_;
   // Arm region: from the top of the silhouette (a raised arm) down to the pelvis row; below it
   // the legs would be taken for arms.
-  const int y0 = static_cast<int>(std::floor(top_y_));
+  const int y0 = static_cast<int>(std::floor(top_y_px_));
   const int y1 = static_cast<int>(std::ceil(p.joints_px[Index(Joint::kPelvis)].y));
   std::vector<double> left_edge, right_edge;
   for (int y = y0; y < y1; ++y) {
@@ -348,22 +360,22 @@ void Fitter::FitArms() {
         Side{false, Segment::kRightUpperArm, Segment::kRightLowerArm, Joint::kRightShoulder}}) {
     const ContourCurve curve =
         ExtractArmCurve(sil_, y0, y1, side.left ? left_edge : right_edge, side.left);
-    SegmentEstimate& up = seg_[Index(side.upper)];
-    SegmentEstimate& lo = seg_[Index(side.lower)];
-    if (static_cast<int>(curve.size()) < o_.min_arm_curve_rows) {
+    SegmentEstimate& up = segments_[Index(side.upper)];
+    SegmentEstimate& lo = segments_[Index(side.lower)];
+    if (static_cast<int>(curve.size()) < options_.min_arm_curve_rows) {
       // Occlusion rule: no arm outside the torso -> it lies over (or behind) the torso; lay it
       // along the torso, pointing down, at full length.
       up.angle_deg = lo.angle_deg =
-          std::fmod(seg_[Index(Segment::kTorso)].angle_deg + 180.0, 360.0);
+          std::fmod(segments_[Index(Segment::kTorso)].angle_deg + 180.0, 360.0);
       up.occluded = lo.occluded = true;
       continue;
     }
     // The hand's end cap (and the shoulder's, for an arm clear of the torso) is not arm contour.
-    const int trim = static_cast<int>(0.5 * body_.diameter(side.upper) * s_);
+    const int trim = static_cast<int>(0.5 * body_.diameter(side.upper) * px_per_m_);
     const ArmAngles a = FindArmAngles(TrimCurveEnds(curve, trim),
                                       p.joints_px[Index(side.shoulder)],
-                                      o_.min_corner_distance,
-                                      o_.min_corner_angle_diff_deg);
+                                      options_.min_corner_distance,
+                                      options_.min_corner_angle_diff_deg);
     up.angle_deg = a.upper_deg;
     lo.angle_deg = a.lower_deg;
   }
@@ -371,7 +383,7 @@ void Fitter::FitArms() {
   // the lower arm alone. Occluded arms keep ratio 1: S cannot see them.
   for (const auto& [upper, lower] : {std::pair{Segment::kLeftUpperArm, Segment::kLeftLowerArm},
                                      std::pair{Segment::kRightUpperArm, Segment::kRightLowerArm}}) {
-    if (seg_[Index(upper)].occluded) continue;
+    if (segments_[Index(upper)].occluded) continue;
     SearchSegmentRatio(upper, {upper, lower});
     SearchSegmentRatio(lower, {upper, lower});
   }
@@ -384,19 +396,20 @@ void Fitter::FitArms() {
 void Fitter::FitLegs(Fit2dSummary* summary) {
   // Lower-leg region: from the model knee row (Table 1: 25 + 52 + 46 of 175 from the top) to the
   // bottom of the silhouette.
-  const int y0 = static_cast<int>(std::floor(top_y_ + h_ * 123.0 / 175.0));
-  const int y1 = static_cast<int>(std::ceil(top_y_ + h_));
+  const double knee_row = RowBelow({Segment::kHead, Segment::kTorso, Segment::kLeftUpperLeg});
+  const int y0 = static_cast<int>(std::floor(knee_row));
+  const int y1 = static_cast<int>(std::ceil(top_y_px_ + height_px_));
   const LowerLegScan scan = ScanLowerLegs(sil_, y0, y1);
   // The first and last scan lines of a lower-leg curve cut across the knee (where the upper and
   // lower rectangles overlap) and across the foot end, whose edge is perpendicular to the leg;
   // we drop half a leg diameter of lines at each end so the fit sees the leg's sides only.
-  const int trim = static_cast<int>(0.5 * body_.diameter(Segment::kLeftLowerLeg) * s_);
+  const int trim = static_cast<int>(0.5 * body_.diameter(Segment::kLeftLowerLeg) * px_per_m_);
   auto leg_angle = [&](const ContourCurve& full) {
     const ContourCurve c = TrimCurveEnds(full, trim);
     if (c.empty()) return 270.0;
     // Orient away from a point above the curve's first line (the knee side).
     const ScanRun& f = c.front();
-    return FindAngle(c, {0.5 * (f.x_begin + f.x_end + 1.0), f.y - h_});
+    return FindAngle(c, {0.5 * (f.x_begin + f.x_end + 1.0), f.y - height_px_});
   };
   double left = leg_angle(scan.left_curve);
   double right = leg_angle(scan.right_curve);
@@ -404,12 +417,12 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
   const bool crossed = LowerLegsCross(scan.left_lines, scan.right_lines);
   if (crossed) std::swap(left, right);
   if (summary != nullptr) summary->legs_crossed = crossed;
-  seg_[Index(Segment::kLeftLowerLeg)].angle_deg = left;
-  seg_[Index(Segment::kRightLowerLeg)].angle_deg = right;
+  segments_[Index(Segment::kLeftLowerLeg)].angle_deg = left;
+  segments_[Index(Segment::kRightLowerLeg)].angle_deg = right;
   const bool merged = !scan.left_lines.empty() &&
-                      scan.merged_rows > o_.max_merged_leg_fraction * scan.left_lines.size();
-  seg_[Index(Segment::kLeftLowerLeg)].occluded = merged;
-  seg_[Index(Segment::kRightLowerLeg)].occluded = merged;
+                      scan.merged_rows > options_.max_merged_leg_fraction * scan.left_lines.size();
+  segments_[Index(Segment::kLeftLowerLeg)].occluded = merged;
+  segments_[Index(Segment::kRightLowerLeg)].occluded = merged;
 
   // Upper legs by Algorithm 1 with the lower leg attached at its contour angle (Fig. 3(b)(c)).
   // Interpretation: the paper does not say what the other leg is while one is searched. Left out,
@@ -421,8 +434,7 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
   // legs cross that is the curve on the image's left.
   {
     const ContourCurve& own = crossed ? scan.left_curve : scan.right_curve;
-    const double knee_row = top_y_ + h_ * 123.0 / 175.0;
-    double provisional = 0.5 * (o_.limits.hip_min_deg + o_.limits.hip_max_deg);
+    double provisional = 0.5 * (options_.limits.hip_min_deg + options_.limits.hip_max_deg);
     if (!own.empty()) {
       glm::dvec2 c(0.0);
       for (const ScanRun& r : own) c += glm::dvec2(0.5 * (r.x_begin + r.x_end + 1.0), r.y + 0.5);
@@ -432,23 +444,23 @@ void Fitter::FitLegs(Fit2dSummary* summary) {
         const glm::dvec2 knee = c - d * ((c.y - knee_row) / d.y);
         const glm::dvec2 v = knee - Compose().joints_px[Index(Joint::kRightHip)];
         const double a = std::fmod(std::atan2(-v.y, v.x) / kDegToRad + 360.0, 360.0);
-        provisional = std::clamp(a, o_.limits.hip_min_deg, o_.limits.hip_max_deg);
+        provisional = std::clamp(a, options_.limits.hip_min_deg, options_.limits.hip_max_deg);
       }
     }
-    seg_[Index(Segment::kRightUpperLeg)].angle_deg = provisional;
+    segments_[Index(Segment::kRightUpperLeg)].angle_deg = provisional;
   }
   Freeze({Segment::kRightUpperLeg, Segment::kRightLowerLeg});
   frozen_[Index(Segment::kRightUpperLeg)] = frozen_[Index(Segment::kRightLowerLeg)] = false;
   SearchSegmentAngle(Segment::kLeftUpperLeg,
                      {Segment::kLeftUpperLeg, Segment::kLeftLowerLeg},
-                     o_.limits.hip_min_deg,
-                     o_.limits.hip_max_deg);
+                     options_.limits.hip_min_deg,
+                     options_.limits.hip_max_deg);
   Freeze({Segment::kLeftUpperLeg, Segment::kLeftLowerLeg});
   frozen_[Index(Segment::kLeftUpperLeg)] = frozen_[Index(Segment::kLeftLowerLeg)] = false;
   SearchSegmentAngle(Segment::kRightUpperLeg,
                      {Segment::kRightUpperLeg, Segment::kRightLowerLeg},
-                     o_.limits.hip_min_deg,
-                     o_.limits.hip_max_deg);
+                     options_.limits.hip_min_deg,
+                     options_.limits.hip_max_deg);
   // Foreshortening of each leg segment, the other leg static.
   for (const auto& [upper, lower, other_u, other_l] : {std::tuple{Segment::kLeftUpperLeg,
                                                                   Segment::kLeftLowerLeg,
@@ -510,27 +522,27 @@ void Fitter::Refine() {
       Chain{Segment::kRightUpperLeg, {Segment::kRightUpperLeg, Segment::kRightLowerLeg}},
       Chain{Segment::kRightLowerLeg, {Segment::kRightLowerLeg}},
   };
-  for (int pass = 0; pass < o_.refine_passes; ++pass) {
+  for (int pass = 0; pass < options_.refine_passes; ++pass) {
     int level = 0;
-    for (double step = o_.refine_step_deg; step >= o_.refine_step_deg / 8.0 - 1e-12;
+    for (double step = options_.refine_step_deg; step >= options_.refine_step_deg / 8.0 - 1e-12;
          step *= 0.5, ++level) {
-      if (o_.refine_translation_px > 0.0)
-        RefineTranslation(o_.refine_translation_px / (1 << level));
+      if (options_.refine_translation_px > 0.0)
+        RefineTranslation(options_.refine_translation_px / (1 << level));
       for (const Chain& chain : chains) {
-        SegmentEstimate& e = seg_[Index(chain.seg)];
+        SegmentEstimate& e = segments_[Index(chain.seg)];
         if (e.occluded) continue;
         std::array<bool, kNumSegments> in_chain{};
         for (Segment m : chain.moving) in_chain[Index(m)] = true;
         Pose2d p = Compose();
         std::vector<ModelRect> fixed;
         for (int i = 0; i < kNumSegments; ++i) {
-          if (!in_chain[i]) fixed.push_back(SegmentRect(p, body_, s_, SegmentAt(i)));
+          if (!in_chain[i]) fixed.push_back(SegmentRect(p, body_, px_per_m_, SegmentAt(i)));
         }
         scorer_.SetStatic(fixed);
         auto chain_rects = [&]() {
           const Pose2d q = Compose();
           std::vector<ModelRect> r;
-          for (Segment m : chain.moving) r.push_back(SegmentRect(q, body_, s_, m));
+          for (Segment m : chain.moving) r.push_back(SegmentRect(q, body_, px_per_m_, m));
           return r;
         };
         const double a0 = e.angle_deg;
@@ -538,8 +550,8 @@ void Fitter::Refine() {
         double best_a = a0;
         for (double da : {-step, step}) {
           e.angle_deg = a0 + da;
-          if (chain.seg == Segment::kHead &&
-              (e.angle_deg < o_.limits.neck_min_deg || e.angle_deg > o_.limits.neck_max_deg)) {
+          if (chain.seg == Segment::kHead && (e.angle_deg < options_.limits.neck_min_deg ||
+                                              e.angle_deg > options_.limits.neck_max_deg)) {
             continue;
           }
           const double sc = scorer_.Score(chain_rects());
@@ -557,15 +569,15 @@ void Fitter::Refine() {
 Pose2d Fitter::Run(Fit2dSummary* summary) {
   // Torso position: y from the Table 1 ratios (pelvis at 77/175 of the height from the top; the
   // neck follows at 25/175 through the torso length), x from the silhouette's middle.
-  pelvis_ = {0.0, top_y_ + h_ * 77.0 / 175.0};
+  pelvis_ = {0.0, RowBelow({Segment::kHead, Segment::kTorso})};
   pelvis_.x = TorsoX();
 
   // Torso angle (Algorithm 1, Fig. 3(a)): torso and head drawn together, the head along the
   // torso, pivoting at the pelvis, within the waist limits.
   SearchSegmentAngle(Segment::kTorso,
                      {Segment::kTorso, Segment::kHead},
-                     o_.limits.waist_min_deg,
-                     o_.limits.waist_max_deg,
+                     options_.limits.waist_min_deg,
+                     options_.limits.waist_max_deg,
                      /*carry_angle=*/true,
                      Segment::kHead);
   // Torso foreshortening (Fig. 3(d)): the torso length ratio, the head riding on the neck.
@@ -583,10 +595,10 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
       width_ratio_ = r;
       return scorer_.Score(Rects(Compose(), {Segment::kTorso, Segment::kHead}));
     };
-    const double width_px = body_.diameter(Segment::kTorso) * s_;
+    const double width_px = body_.diameter(Segment::kTorso) * px_per_m_;
     width_ratio_ = SearchRatio(RatioOpts(width_px), score).best_value;
     scorer_.SetFragment({});
-    if (o_.torso_width_from_rows) {
+    if (options_.torso_width_from_rows) {
       const double rows_ratio = TorsoRowsWidthRatio(width_px);
       if (rows_ratio > 0.0) width_ratio_ = std::min(width_ratio_, rows_ratio);
     }
@@ -594,7 +606,7 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
   // Head angle (Algorithm 1, neck limits) and foreshortening, the torso static.
   Freeze({Segment::kTorso});
   SearchSegmentAngle(
-      Segment::kHead, {Segment::kHead}, o_.limits.neck_min_deg, o_.limits.neck_max_deg);
+      Segment::kHead, {Segment::kHead}, options_.limits.neck_min_deg, options_.limits.neck_max_deg);
   SearchSegmentRatio(Segment::kHead, {Segment::kHead});
   Freeze({Segment::kHead});
 
@@ -606,7 +618,7 @@ Pose2d Fitter::Run(Fit2dSummary* summary) {
     return scorer_.Score(AllRects(Compose()));
   };
   const double before = full_score();
-  if (o_.refine_passes > 0) Refine();
+  if (options_.refine_passes > 0) Refine();
   Pose2d out = Compose();
   out.score = full_score();
   if (summary != nullptr) {

@@ -177,7 +177,7 @@ StatusOr<ScaleSource> ParseScaleSource(std::string_view name) {
   return InvalidArgument("scale source '{}': must be observed_height or taylor_minimum", name);
 }
 
-Pose2d ToPerformerSided(const Pose2d& pose2d, BodyOrientation orientation, double yaw_deg) {
+Pose2d RelabelSidesForYaw(const Pose2d& pose2d, BodyOrientation orientation, double yaw_deg) {
   if (!pose2d.image_sided) return pose2d;
   bool swap = FacesCamera(orientation);
   if (orientation == BodyOrientation::kLeft || orientation == BodyOrientation::kRight) {
@@ -253,9 +253,9 @@ Status CheckFinite(const Pose2d& pose2d) {
 
 }  // namespace
 
-StatusOr<Pose2d> PerformerSidedForLift(const Pose2d& pose2d,
-                                       const EffectiveInputs& inputs,
-                                       const Lift3dOptions& options) {
+StatusOr<Pose2d> LiftSidedPose(const Pose2d& pose2d,
+                               const EffectiveInputs& inputs,
+                               const Lift3dOptions& options) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   SILMOCAP_RETURN_IF_ERROR(CheckFinite(pose2d));
   if (!pose2d.image_sided) return pose2d;
@@ -267,13 +267,13 @@ StatusOr<Pose2d> PerformerSidedForLift(const Pose2d& pose2d,
   }
   const double yaw0 = EstimateTorsoYaw(
       pose2d, inputs.orientation, TorsoDirOf(pose2d, s0, inputs, options), options.body, s0);
-  return ToPerformerSided(pose2d, inputs.orientation, yaw0);
+  return RelabelSidesForYaw(pose2d, inputs.orientation, yaw0);
 }
 
 StatusOr<Lift3dResult> LiftTo3d(const Pose2d& pose2d,
                                 const EffectiveInputs& inputs,
                                 const Lift3dOptions& options) {
-  SILMOCAP_ASSIGN_OR_RETURN(Pose2d pose, PerformerSidedForLift(pose2d, inputs, options));
+  SILMOCAP_ASSIGN_OR_RETURN(Pose2d pose, LiftSidedPose(pose2d, inputs, options));
   const BodyDimensions& body = options.body;
   // The user's joint positions (performer-sided names) replace the automatic ones.
   for (const auto& [joint, px] : inputs.joints_px) pose.joints_px[Index(joint)] = px;

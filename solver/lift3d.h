@@ -62,7 +62,7 @@ struct Lift3dResult {
 // profile classes span both cases; there the torso yaw decides: |yaw| < 90 (front turned toward
 // the camera) swaps, |yaw| >= 90 does not. A performer-sided pose (image_sided = false) is
 // returned unchanged. Joints, segment estimates and the side flag are all relabelled.
-Pose2d ToPerformerSided(const Pose2d& pose2d, BodyOrientation orientation, double yaw_deg);
+Pose2d RelabelSidesForYaw(const Pose2d& pose2d, BodyOrientation orientation, double yaw_deg);
 
 // Torso yaw (deg, (-180, 180]) inside the orientation class, from the torso's horizontal
 // foreshortening (Sec. 3.4). With `pose2d.torso_width_ratio` r >= 0, the elliptic-torso model
@@ -81,13 +81,13 @@ double EstimateTorsoYaw(const Pose2d& pose2d,
                         double scale);
 
 // The performer-sided pose LiftTo3d lifts, before the user's joint overrides: an image-sided
-// pose is relabelled by ToPerformerSided with the yaw EstimateTorsoYaw reads from it (scale per
+// pose is relabelled by RelabelSidesForYaw with the yaw EstimateTorsoYaw reads from it (scale per
 // `options.scale_source`, torso sign from `inputs`); a performer-sided pose is returned as is.
 // Exposed so that whoever corrects joints (a person, or eval's simulated user) names them with
 // the sides the solver will use. Fails on a degenerate pose (non-positive scale).
-StatusOr<Pose2d> PerformerSidedForLift(const Pose2d& pose2d,
-                                       const EffectiveInputs& inputs,
-                                       const Lift3dOptions& options);
+StatusOr<Pose2d> LiftSidedPose(const Pose2d& pose2d,
+                               const EffectiveInputs& inputs,
+                               const Lift3dOptions& options);
 
 // `inputs` are the user inputs in effect at this frame (orientation, directions, and joint
 // overrides, which replace the corresponding 2D joints before lifting).

@@ -115,7 +115,7 @@ TEST_P(LiftKnownPoseOblique, ImageSidedWithTorsoWidthRatioRecoversJoints) {
   // other way round is the same operation, since relabelling is an involution).
   Pose2d image_sided = p.pose2d;
   image_sided.image_sided = true;
-  image_sided = ToPerformerSided(image_sided, p.inputs.orientation, yaw);
+  image_sided = RelabelSidesForYaw(image_sided, p.inputs.orientation, yaw);
   image_sided.image_sided = true;
   Lift3dOptions options;
   options.body = body;
@@ -233,33 +233,33 @@ TEST(LiftTo3d, JointOverridesReplaceAutomaticJoints) {
   ExpectSameShape(*r, truth, p, body);
 }
 
-TEST(ToPerformerSided, SwapsWhenFacingTheCameraOnly) {
+TEST(RelabelSidesForYaw, SwapsWhenFacingTheCameraOnly) {
   Pose2d p;
   p.image_sided = true;
   p.joints_px[Index(Joint::kLeftWrist)] = {10.0, 0.0};
   p.joints_px[Index(Joint::kRightWrist)] = {90.0, 0.0};
   p.segments[Index(Segment::kLeftLowerLeg)].angle_deg = 250.0;
   p.segments[Index(Segment::kRightLowerLeg)].angle_deg = 290.0;
-  const Pose2d forward = ToPerformerSided(p, BodyOrientation::kForwardRight, 30.0);
+  const Pose2d forward = RelabelSidesForYaw(p, BodyOrientation::kForwardRight, 30.0);
   EXPECT_FALSE(forward.image_sided);
   EXPECT_EQ(forward.joints_px[Index(Joint::kLeftWrist)].x, 90.0);
   EXPECT_EQ(forward.segments[Index(Segment::kLeftLowerLeg)].angle_deg, 290.0);
-  const Pose2d backward = ToPerformerSided(p, BodyOrientation::kBackwardLeft, -150.0);
+  const Pose2d backward = RelabelSidesForYaw(p, BodyOrientation::kBackwardLeft, -150.0);
   EXPECT_EQ(backward.joints_px[Index(Joint::kLeftWrist)].x, 10.0);
   // Profile: decided by the yaw within the class.
   EXPECT_EQ(
-      ToPerformerSided(p, BodyOrientation::kRight, 80.0).joints_px[Index(Joint::kLeftWrist)].x,
+      RelabelSidesForYaw(p, BodyOrientation::kRight, 80.0).joints_px[Index(Joint::kLeftWrist)].x,
       90.0);
   EXPECT_EQ(
-      ToPerformerSided(p, BodyOrientation::kRight, 100.0).joints_px[Index(Joint::kLeftWrist)].x,
+      RelabelSidesForYaw(p, BodyOrientation::kRight, 100.0).joints_px[Index(Joint::kLeftWrist)].x,
       10.0);
   EXPECT_EQ(
-      ToPerformerSided(p, BodyOrientation::kLeft, -80.0).joints_px[Index(Joint::kLeftWrist)].x,
+      RelabelSidesForYaw(p, BodyOrientation::kLeft, -80.0).joints_px[Index(Joint::kLeftWrist)].x,
       90.0);
   // Performer-sided input is left alone.
   Pose2d performer = p;
   performer.image_sided = false;
-  EXPECT_EQ(ToPerformerSided(performer, BodyOrientation::kForwardLeft, 0.0)
+  EXPECT_EQ(RelabelSidesForYaw(performer, BodyOrientation::kForwardLeft, 0.0)
                 .joints_px[Index(Joint::kLeftWrist)]
                 .x,
             10.0);
@@ -299,8 +299,8 @@ TEST(LiftTo3d, RejectsNonFiniteJointsAndInvalidBody) {
 }
 
 // The sides a corrector sees are the sides the lift uses: with no joint overrides, the lift's
-// performer-sided joints are PerformerSidedForLift's, in both profile classes and a frontal one.
-TEST(PerformerSidedForLift, GivesTheSidesTheLiftUses) {
+// performer-sided joints are LiftSidedPose's, in both profile classes and a frontal one.
+TEST(LiftSidedPose, GivesTheSidesTheLiftUses) {
   const BodyDimensions body = Table1Body(1.75);
   for (double yaw : {-95.0, -30.0, 85.0, 150.0}) {
     PoseParams truth = TestPose(yaw, 0.0);
@@ -313,7 +313,7 @@ TEST(PerformerSidedForLift, GivesTheSidesTheLiftUses) {
     image_sided.torso_width_ratio = std::sqrt(c * c + k * k * (1.0 - c * c));
     Lift3dOptions options;
     options.body = body;
-    StatusOr<Pose2d> sided = PerformerSidedForLift(image_sided, p.inputs, options);
+    StatusOr<Pose2d> sided = LiftSidedPose(image_sided, p.inputs, options);
     ASSERT_TRUE(sided.ok()) << sided.status().message();
     EXPECT_FALSE(sided->image_sided);
     StatusOr<Lift3dResult> r = LiftTo3d(image_sided, p.inputs, options);
@@ -324,18 +324,18 @@ TEST(PerformerSidedForLift, GivesTheSidesTheLiftUses) {
   }
 }
 
-TEST(PerformerSidedForLift, PerformerSidedPoseIsUnchangedAndDegeneratePoseFails) {
+TEST(LiftSidedPose, PerformerSidedPoseIsUnchangedAndDegeneratePoseFails) {
   const BodyDimensions body = Table1Body(1.75);
   Projected p = ProjectPose(TestPose(20.0, 5.0), body);
   Lift3dOptions options;
   options.body = body;
-  StatusOr<Pose2d> same = PerformerSidedForLift(p.pose2d, p.inputs, options);
+  StatusOr<Pose2d> same = LiftSidedPose(p.pose2d, p.inputs, options);
   ASSERT_TRUE(same.ok());
   EXPECT_EQ(same->joints_px, p.pose2d.joints_px);
   Pose2d collapsed;  // every joint at the origin, no height: no scale can be read
   collapsed.image_sided = true;
   collapsed.height_px = -1.0;
-  EXPECT_FALSE(PerformerSidedForLift(collapsed, p.inputs, options).ok());
+  EXPECT_FALSE(LiftSidedPose(collapsed, p.inputs, options).ok());
 }
 
 }  // namespace

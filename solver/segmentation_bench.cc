@@ -1,4 +1,4 @@
-// Background + silhouette per frame (issue 5, part 4): BackgroundModel::Apply
+// Background + silhouette per frame: BackgroundModel::Apply
 // followed by SilhouetteExtractor::Extract on a synthetic sequence (textured
 // background, a moving rectangle, sensor noise). The full pipeline floor is >=
 // 50 frames/s at 640x480 on both cores, so this stage should take well under 10

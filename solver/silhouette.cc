@@ -77,7 +77,7 @@ StatusOr<SilhouetteResult> SilhouetteExtractor::Extract(const ImageGray8& foregr
       }
     }
     if (best < 0) {
-      return result;  // no performer in this frame: not an error (issue 3)
+      return result;  // no performer in this frame: a per-frame status, not an error
     }
 
     cv::Mat mask(height, width, CV_8UC1, result.mask.pixels.data());

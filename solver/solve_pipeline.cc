@@ -10,6 +10,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/bvh_writer.h"
+#include "core/file_io.h"
 #include "core/image_io.h"
 #include "solver/interpolation.h"
 #include "solver/overlay.h"
@@ -164,7 +165,7 @@ StatusOr<std::vector<SolvedFrame>> Lift3dSequence(const std::vector<Frame2d>& fr
       f.status = FrameStatus::kInterpolated;
       const EffectiveInputs in = inputs.At(frames[i].frame);
       f.segments =
-          ToPerformerSided(frames[i].pose, in.orientation, f.params.torso_yaw_deg()).segments;
+          RelabelSidesForYaw(frames[i].pose, in.orientation, f.params.torso_yaw_deg()).segments;
     }
   }
   return out;

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_io.h"
 #include "core/frame_records.h"
 #include "core/option_table.h"
 #include "solver/frame_source.h"

@@ -1,5 +1,5 @@
 // Joint-name maps from a source BVH skeleton onto the 10-cylinder model, and the retargeting of
-// one BVH frame onto a SkeletonPose (issue 2, part 3).
+// one BVH frame onto a SkeletonPose.
 //
 // Mapping file format (YAML, one top-level mapping; see data/mocap/maps/ for examples):
 //

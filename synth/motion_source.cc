@@ -98,7 +98,7 @@ StatusOr<MotionClip> LoadMotionClip(const MotionOptions& options, const BodyDime
     if (options.fps > 0.0) {
       t = static_cast<double>(k) / rate;
       // Source frame below t and the fraction to the next one; slerp of local rotations and lerp of
-      // root (and any other) translations, as the issue asks ("rotations interpolated").
+      // root (and any other) translations.
       const double u = std::min(t / clip.frame_time_s, static_cast<double>(clip.num_frames - 1));
       const int f0 = std::min(static_cast<int>(std::floor(u)), clip.num_frames - 1);
       const double frac = u - f0;

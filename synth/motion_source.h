@@ -1,4 +1,4 @@
-// Motion sources: a BVH clip retargeted onto the 10-cylinder model (issue: foundation, part 3).
+// Motion sources: a BVH clip retargeted onto the 10-cylinder model.
 //
 // Retargeting keeps the source's segment directions and torso orientation and the model's own
 // segment lengths (from BodyDimensions), so a clip drives any body.

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_io.h"
 #include "core/frame_records.h"
 #include "core/image_io.h"
 #include "synth/background_texture.h"

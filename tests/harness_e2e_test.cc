@@ -1,6 +1,6 @@
-// End-to-end tests of the evaluation harness (issue 4 part 6, issue 5 parts 1 and 3): `run` on a
-// short clip, determinism, resumable sweeps and the regression gate. Clips are short and images
-// small so the whole file runs in seconds.
+// End-to-end tests of the evaluation harness: `run` on a short clip, determinism, resumable
+// sweeps and the regression gate. Clips are short and images small so the whole file runs in
+// seconds.
 #include <unistd.h>
 
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/file_io.h"
 #include "core/frame_records.h"
 #include "experiments/config.h"
 #include "experiments/gate.h"
@@ -121,13 +122,12 @@ TEST(HarnessRun, ShortClipGivesSaneKeyFrameNumbers) {
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_EQ(s->Get("frames"), 20);
   EXPECT_GT(s->Get("keyframes"), 2);
-  // The issue's bound on key frames for ours with the simulated user: below 15 degrees.
+  // The bound on key frames for ours with the simulated user: below 15 degrees.
   EXPECT_LT(s->Get("methods.ours.keyframes.mpjae_deg.mean"), 15.0);
-  // The issue also asks for the Taylor-style baseline below 5 degrees. That is not reached (7.8
-  // degrees here, 9.1 on paper_walk's key frames), and it cannot be under the issue's own rule
-  // for directions: with exact clicks the baseline is still at 6.1 degrees here, because a
-  // segment less than 5% foreshortened (up to 18 degrees out of the image plane) gets no
-  // direction, so its depth sign is unknown (issue 4 is blocked on this). Asserted instead: the
+  // The Taylor-style baseline with 2 px click noise stays above 5 degrees (7.8 degrees here,
+  // 9.1 on paper_walk's key frames): with exact clicks it is still at 6.1 degrees here under the
+  // 0.95 direction rule, because a segment less than 5% foreshortened (up to 18 degrees out of
+  // the image plane) gets no direction, so its depth sign is unknown. Asserted instead: the
   // manual baseline is more accurate than our automatic 2D joints without corrections, and with
   // exact clicks and a direction for every segment more than 1% foreshortened it is below 5
   // degrees (TaylorBaselineWithExactClicksIsBelowFiveDegrees). (Ours with corrections can beat
@@ -284,7 +284,7 @@ TEST(HarnessGate, WorseSettingFailsTheGate) {
   ASSERT_TRUE(same.ok()) << same.status().message();
   EXPECT_TRUE(same->pass) << same->Table();
 
-  // A worse setting must fail the gate: the issue's example, Algorithm 1 with 2 angle divisions
+  // A worse setting must fail the gate: Algorithm 1 with 2 angle divisions
   // (its search can no longer narrow, so every angle comes from a coarse grid).
   options.overrides = {"solver.fit2d.angle_divisions=2"};
   StatusOr<GateResult> worse = RunGate(options);

@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "core/file_io.h"
 #include "core/frame_records.h"
 #include "core/user_inputs.h"
 #include "solver/frame_source.h"
@@ -120,7 +121,7 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
       continue;
     }
     ++fitted;
-    const Pose2d p = ToPerformerSided((*frames)[i].pose, t.orientation, t.params.torso_yaw_deg());
+    const Pose2d p = RelabelSidesForYaw((*frames)[i].pose, t.orientation, t.params.torso_yaw_deg());
     const double height_px = t.scale * body_height_m_;
     for (int j = 0; j < kNumJoints; ++j) {
       errors.push_back(glm::length(p.joints_px[j] - t.joints2d[j]) / height_px);
@@ -169,7 +170,7 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
   }
   ASSERT_FALSE(errors3d.empty());
   std::nth_element(errors3d.begin(), errors3d.begin() + errors3d.size() / 2, errors3d.end());
-  // Reported, not asserted: the 3D bound belongs to the evaluation issue.
+  // Reported, not asserted: the 3D bounds are the harness's (tests/harness_e2e_test.cc).
   std::printf("e2e: %zu key frames, median pelvis-relative 3D joint error %.3f m\n",
               keys.size(),
               errors3d[errors3d.size() / 2]);

@@ -1,4 +1,4 @@
-# What the Taylor-style baseline's key-frame accuracy is limited by (issue 4 asks for < 5 deg at
+# What the Taylor-style baseline's key-frame accuracy is limited by (the target is < 5 deg at
 # 2 px click noise): click noise x the foreshortening rule (the user gives a direction only for
 # segments foreshortened below the threshold; the lift's in-plane ratio follows it) x the
 # performer's size on the image (1280x960 doubles it, i.e. halves the relative click noise).

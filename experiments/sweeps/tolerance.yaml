@@ -1,6 +1,6 @@
 # The simulated user's occluded-joint tolerance (a joint is corrected when the automatic 2D
 # joint is further than this fraction of its segment's length from the truth): the trade-off
-# between user inputs and accuracy that the paper argues (Sec. 4). The issue's default is 0.1.
+# between user inputs and accuracy that the paper argues (Sec. 4). The default is 0.1.
 #   build/silmocap sweep experiments/sweeps/tolerance.yaml --out results/sweeps/tolerance
 name: tolerance
 sequences: [experiments/paper_walk.yaml, experiments/paper_dance.yaml]
