@@ -198,7 +198,7 @@ class OptionTable {
   Entry& Text(std::string_view name,
               std::string T::*member,
               std::string help,
-              std::string non_empty_hint = "") {
+              const std::string& non_empty_hint = "") {
     Entry e = MakeEntry(name, "text", std::move(help), {Offset(member)});
     e.parse = [member](T& t, const std::string& text) {
       t.*member = text;
@@ -244,7 +244,7 @@ class OptionTable {
                 std::function<Status(T&, const std::string&)> parse,
                 std::function<std::string(const T&)> print,
                 std::function<Status(const T&)> check = {}) {
-    Entry e = MakeEntry(name, std::move(type), std::move(help), std::move(covers));
+    Entry e = MakeEntry(name, std::move(type), std::move(help), covers);
     e.parse = std::move(parse);
     e.print = std::move(print);
     e.check = check ? std::move(check) : [](const T&) { return Status::Ok(); };
@@ -364,12 +364,12 @@ class OptionTable {
   Entry MakeEntry(std::string_view name,
                   std::string type,
                   std::string help,
-                  std::vector<size_t> covers) {
+                  const std::vector<size_t>& covers) {
     for (size_t offset : covers) covered_.insert(offset);
     Entry e;
     e.key = option_table_internal::Join(prefix_, name);
-    e.type = std::move(type);
-    e.help = std::move(help);
+    e.type.swap(type);
+    e.help.swap(help);
     return e;
   }
 

@@ -118,7 +118,10 @@ class [[nodiscard]] StatusOr {
 // `SILMOCAP_ASSIGN_OR_RETURN(auto x, F());` declares x from a StatusOr or returns its error.
 #define SILMOCAP_ASSIGN_OR_RETURN(lhs, expr) \
   SILMOCAP_ASSIGN_OR_RETURN_IMPL_(SILMOCAP_CONCAT_(silmocap_statusor_, __LINE__), lhs, expr)
+// NOLINTBEGIN(bugprone-macro-parentheses): `lhs` is a declaration and `expr` an argument list
+// position; neither may be parenthesised.
 #define SILMOCAP_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr) \
   auto tmp = (expr);                                    \
   if (!tmp.ok()) return tmp.status();                   \
   lhs = std::move(tmp).value()
+// NOLINTEND(bugprone-macro-parentheses)

@@ -122,21 +122,24 @@ Status ApplyNode(ExperimentConfig* config,
 // A small ordered tree of dotted keys, so the emitted YAML keeps the registry's canonical order
 // (the config hash depends on it).
 struct KeyTree {
-  std::string value;  // leaves only
-  std::vector<std::pair<std::string, KeyTree>> children;
+  std::string value;               // leaves only
+  std::vector<std::string> names;  // of the children, in insertion order
+  std::vector<KeyTree> children;   // children[i] is named names[i]
   KeyTree& Child(const std::string& name) {
-    for (auto& [n, t] : children) {
-      if (n == name) return t;
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return children[i];
     }
-    children.emplace_back(name, KeyTree{});
-    return children.back().second;
+    names.push_back(name);
+    children.emplace_back();
+    return children.back();
   }
 };
 
 void EmitTree(const KeyTree& tree, YAML::Emitter* out) {
   *out << YAML::BeginMap;
-  for (const auto& [name, child] : tree.children) {
-    *out << YAML::Key << name << YAML::Value;
+  for (size_t i = 0; i < tree.children.size(); ++i) {
+    const KeyTree& child = tree.children[i];
+    *out << YAML::Key << tree.names[i] << YAML::Value;
     if (child.children.empty()) {
       *out << child.value;
     } else {

@@ -24,7 +24,7 @@ class OursMethod : public RunMethod {
         StatusOr<Pose2d> sided =
             LiftSidedPose(f.pose, c.statements.At(f.frame), c.config.solver.lift3d);
         if (sided.ok()) {
-          automatic.push_back(std::move(*sided));
+          automatic.push_back(*sided);
           continue;
         }
       }

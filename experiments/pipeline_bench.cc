@@ -99,7 +99,7 @@ void BM_FullPipeline(benchmark::State& state) {
                                }) &
                                tbb::make_filter<std::shared_ptr<SilhouetteResult>, int>(
                                    tbb::filter_mode::parallel,
-                                   [&](std::shared_ptr<SilhouetteResult> sil) {
+                                   [&](const std::shared_ptr<SilhouetteResult>& sil) {
                                      if (!sil) return 0;
                                      StatusOr<Pose2d> pose = FitPose2d(sil->mask, fit);
                                      benchmark::DoNotOptimize(pose);

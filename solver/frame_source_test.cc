@@ -18,9 +18,8 @@ namespace fs = std::filesystem;
 // A fresh folder per test, named after it (deterministic, no clock).
 fs::path TestDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::path(::testing::TempDir()) /
-      (std::string("silmocap_seg_") + info->test_suite_name() + "_" + info->name());
+  fs::path dir = fs::path(::testing::TempDir()) /
+                 (std::string("silmocap_seg_") + info->test_suite_name() + "_" + info->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -88,7 +88,7 @@ StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source,
     result.time_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (observer) observer(index, s.performer_found ? s.mask : empty_mask, result);
-    out.push_back(std::move(result));
+    out.push_back(result);
     if (progress) progress(index + 1);
   }
   if (out.empty()) return FailedPrecondition("{}: no frames", source.description());

@@ -27,7 +27,7 @@ MotionOptions Options(const std::string& path, double fps = 0.0) {
 }
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = std::string(SILMOCAP_BINARY_DIR) + "/motion_source_test_" + name;
+  std::string path = std::string(SILMOCAP_BINARY_DIR) + "/motion_source_test_" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

@@ -263,6 +263,9 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
           }
           uint8_t* p = out->image.at(x, y);
           for (int c = 0; c < 3; ++c) {
+            // Rounds to nearest: the clamped value is non-negative, so truncating x + 0.5 is
+            // floor(x + 0.5).
+            // NOLINTNEXTLINE(bugprone-incorrect-roundings)
             p[c] = static_cast<uint8_t>(std::clamp(colour[c], 0.0, 255.0) + 0.5);
           }
         }

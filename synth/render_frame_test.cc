@@ -1,5 +1,6 @@
 #include "synth/render_frame.h"
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -181,53 +182,105 @@ TEST(RenderFrame, PartLabelsMatchSegmentFootprints) {
   }
 }
 
-TEST(RenderFrame, Joints2dAreProjectionsOfJoints3d) {
+// A pose whose joints are known on paper: standing upright facing +z (the camera at azimuth 0
+// sits on +z, so the camera frame is the world frame shifted), the arms hanging straight down,
+// the left leg lifted straight forward (toward the camera) and the right lower arm pointing
+// straight back (away from it). Table 1 body of 1.75 m: head 0.25, torso 0.52, upper arm 0.25,
+// lower arm 0.35, upper leg 0.46, lower leg 0.52; torso width 0.40, upper arm 0.10, upper leg
+// 0.20, so the shoulders sit 0.15 and the hips 0.10 to each side.
+SkeletonPose PaperPose() {
+  SkeletonPose p;
+  p.pelvis = glm::dvec3(0.0, 1.0, 0.0);
+  for (auto& d : p.direction) d = glm::dvec3(0, -1, 0);
+  p.direction[Index(Segment::kTorso)] = glm::dvec3(0, 1, 0);
+  p.direction[Index(Segment::kHead)] = glm::dvec3(0, 1, 0);
+  p.direction[Index(Segment::kLeftUpperLeg)] = glm::dvec3(0, 0, 1);
+  p.direction[Index(Segment::kRightLowerArm)] = glm::dvec3(0, 0, -1);
+  p.torso_left = glm::dvec3(1, 0, 0);
+  return p;
+}
+
+// The world joints of PaperPose, written out by hand (not through ForwardKinematics).
+std::array<glm::dvec3, kNumJoints> PaperJoints() {
+  std::array<glm::dvec3, kNumJoints> j{};
+  auto at = [&](Joint joint, double x, double y, double z) { j[Index(joint)] = {x, y, z}; };
+  at(Joint::kPelvis, 0.0, 1.0, 0.0);
+  at(Joint::kNeck, 0.0, 1.52, 0.0);
+  at(Joint::kHeadTop, 0.0, 1.77, 0.0);
+  at(Joint::kLeftShoulder, 0.15, 1.52, 0.0);
+  at(Joint::kRightShoulder, -0.15, 1.52, 0.0);
+  at(Joint::kLeftElbow, 0.15, 1.27, 0.0);
+  at(Joint::kRightElbow, -0.15, 1.27, 0.0);
+  at(Joint::kLeftWrist, 0.15, 0.92, 0.0);
+  at(Joint::kRightWrist, -0.15, 1.27, -0.35);
+  at(Joint::kLeftHip, 0.10, 1.0, 0.0);
+  at(Joint::kRightHip, -0.10, 1.0, 0.0);
+  at(Joint::kLeftKnee, 0.10, 1.0, 0.46);
+  at(Joint::kRightKnee, -0.10, 0.54, 0.0);
+  at(Joint::kLeftAnkle, 0.10, 0.48, 0.46);
+  at(Joint::kRightAnkle, -0.10, 0.02, 0.0);
+  return j;
+}
+
+TEST(RenderFrame, Joints2dAreProjectionsOfAHandBuiltPose) {
+  const std::array<glm::dvec3, kNumJoints> world = PaperJoints();
   for (CameraType type : {CameraType::kOrthographic, CameraType::kPerspective}) {
     CameraOptions co;
     co.type = type;
-    co.azimuth_deg = 35.0;
-    const RenderedFrame f = RenderOne(co, FrameRenderOptions());
-    RenderSetup s = MakeSetup(co, FrameRenderOptions());
+    co.azimuth_deg = 0.0;
+    RenderSetup s = MakeSetup(co, FrameRenderOptions(), {PaperPose()});
+    RenderedFrame f;
+    ASSERT_TRUE(s.renderer->Render(PaperPose(), 0, &f).ok());
+    const Camera& cam = s.rig.camera;
+    // Azimuth 0: the camera looks along -z from the rig's position, with world axes.
+    const glm::dvec3 centre = s.rig.position_world;
     for (int j = 0; j < kNumJoints; ++j) {
-      const glm::dvec2 p = s.rig.camera.Project(f.truth.joints3d[j]);
-      EXPECT_NEAR(f.truth.joints2d[j].x, p.x, 1e-9);
-      EXPECT_NEAR(f.truth.joints2d[j].y, p.y, 1e-9);
-      // And the 3D joints are the world joints moved into the camera frame.
-      const auto world = ForwardKinematics(TestPose(), s.body);
-      const glm::dvec3 c = s.rig.camera.CameraFromWorld(world[j]);
-      EXPECT_NEAR(glm::length(c - f.truth.joints3d[j]), 0.0, 1e-9);
+      const glm::dvec3 c = world[j] - centre;
+      EXPECT_NEAR(glm::length(f.truth.joints3d[j] - c), 0.0, 1e-9) << JointName(JointAt(j));
+      glm::dvec2 expected;
+      if (type == CameraType::kOrthographic) {
+        // u = s X, v = -s Y around the projection of the camera-frame origin.
+        expected = cam.principal_px + cam.scale_px_per_m * glm::dvec2(c.x, -c.y);
+      } else {
+        // Pinhole: f X / depth, with depth = -Z in front of the camera.
+        expected = cam.principal_px + cam.focal_px / -c.z * glm::dvec2(c.x, -c.y);
+      }
+      EXPECT_NEAR(f.truth.joints2d[j].x, expected.x, 1e-9) << JointName(JointAt(j));
+      EXPECT_NEAR(f.truth.joints2d[j].y, expected.y, 1e-9) << JointName(JointAt(j));
     }
-    EXPECT_NEAR(
-        f.truth.scale, s.rig.camera.LocalScale(f.truth.joints3d[Index(Joint::kPelvis)]), 1e-9);
+    // Facing the camera, the performer's left hand is on the image's right.
+    EXPECT_GT(f.truth.joints2d[Index(Joint::kLeftWrist)].x,
+              f.truth.joints2d[Index(Joint::kRightWrist)].x);
+    if (type == CameraType::kOrthographic) {
+      EXPECT_DOUBLE_EQ(f.truth.scale, cam.scale_px_per_m);
+      // The lifted thigh points at the camera: it projects to a point.
+      EXPECT_NEAR(f.truth.segments[Index(Segment::kLeftUpperLeg)].foreshortening, 0.0, 1e-9);
+    }
   }
 }
 
-TEST(RenderFrame, NearerEndAgreesWithJointDepth) {
-  for (double az : {0.0, 90.0, 145.0}) {
+TEST(RenderFrame, NearerEndOfAHandBuiltPose) {
+  // PaperPose's left thigh points toward a camera in front and its right forearm away from it;
+  // behind the performer both flip. Every other segment is side-on to the camera.
+  for (double az : {0.0, 180.0}) {
     for (CameraType type : {CameraType::kOrthographic, CameraType::kPerspective}) {
       CameraOptions co;
       co.type = type;
       co.azimuth_deg = az;
-      const RenderedFrame f = RenderOne(co, FrameRenderOptions());
-      int distal = 0;
-      for (int i = 0; i < kNumSegments; ++i) {
-        const Segment s = SegmentAt(i);
-        const glm::dvec3 a = f.truth.joints3d[Index(ProximalJoint(s))];
-        const glm::dvec3 b = f.truth.joints3d[Index(DistalJoint(s))];
-        const bool distal_nearer =
-            type == CameraType::kOrthographic ? b.z > a.z : glm::length(b) < glm::length(a);
-        EXPECT_EQ(f.truth.segments[i].nearer_end,
-                  distal_nearer ? NearerEnd::kDistal : NearerEnd::kProximal)
-            << SegmentName(s) << " azimuth " << az;
-        distal += distal_nearer;
-        // Orthographic: tilt > 0 means the distal end is nearer (core/pose.h).
-        if (type == CameraType::kOrthographic && s != Segment::kHead &&
-            std::abs(b.z - a.z) > 1e-9) {  // side-on segments have no nearer end
-          EXPECT_EQ(f.truth.params.tilt_deg(s) > 0, distal_nearer) << SegmentName(s);
-        }
+      const RenderedFrame f = RenderOne(co, FrameRenderOptions(), PaperPose());
+      const bool front = az == 0.0;
+      EXPECT_EQ(f.truth.segments[Index(Segment::kLeftUpperLeg)].nearer_end,
+                front ? NearerEnd::kDistal : NearerEnd::kProximal)
+          << "azimuth " << az;
+      EXPECT_EQ(f.truth.segments[Index(Segment::kRightLowerArm)].nearer_end,
+                front ? NearerEnd::kProximal : NearerEnd::kDistal)
+          << "azimuth " << az;
+      if (type == CameraType::kOrthographic) {
+        // Orthographic tilt: +90 toward the camera (core/pose.h), -90 away.
+        EXPECT_NEAR(f.truth.params.tilt_deg(Segment::kLeftUpperLeg), front ? 90.0 : -90.0, 1e-6);
+        EXPECT_NEAR(f.truth.params.tilt_deg(Segment::kRightLowerArm), front ? -90.0 : 90.0, 1e-6);
+        EXPECT_NEAR(f.truth.params.tilt_deg(Segment::kLeftLowerLeg), 0.0, 1e-6);
       }
-      EXPECT_GT(distal, 0);
-      EXPECT_LT(distal, kNumSegments);
     }
   }
 }

@@ -75,7 +75,7 @@ int RunCli(const std::string& args, std::string* output) {
   return rc;
 }
 
-TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHeight) {
+TEST_F(SolveEndToEnd, VisibleJointsHaveMedian2dJointErrorBelowFivePercentOfHeight) {
   ASSERT_TRUE(render_status_.ok()) << render_status_.message();
   StatusOr<std::vector<FrameTruth>> truth =
       ReadTruthFile((kTmp / "render" / "truth.jsonl").string());
@@ -97,46 +97,42 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
   ASSERT_EQ(frames->size(), truth->size());
   EXPECT_EQ(observed, static_cast<int>(truth->size()));
 
-  // 2D error of the automatic fit on unoccluded frames, sides from the true orientation (the
-  // 2D stage cannot tell left from right, Sec. 3.3; the user's orientation does).
-  // The renderer's truth marks an upper arm hanging against the torso as hidden (visible
-  // fraction 0.02-0.11 on every frame of this clip), so no frame of this walk passes the
-  // all-limbs rule; then every frame is scored, which is the stricter test.
-  bool score_all = true;
-  for (const FrameTruth& t : *truth) {
-    bool clear = true;
-    for (Segment s : kLimbSegments) clear = clear && t.segments[Index(s)].visible_fraction > 0.9;
-    if (clear) score_all = false;
-  }
+  // 2D error of the automatic fit per joint, on the joints whose segments are all at least 80%
+  // visible in the render (a joint of a hidden segment cannot be read off the silhouette), sides
+  // from the true orientation (the 2D stage cannot tell left from right, Sec. 3.3; the user's
+  // orientation does).
   std::vector<double> errors;
-  int unoccluded = 0, fitted = 0;
+  int fitted = 0;
+  int candidates = 0;
   for (size_t i = 0; i < frames->size(); ++i) {
     const FrameTruth& t = (*truth)[i];
-    bool clear = true;  // every limb at least 90% visible
-    for (Segment s : kLimbSegments) clear = clear && t.segments[Index(s)].visible_fraction > 0.9;
-    if (!clear && !score_all) continue;
-    ++unoccluded;
-    if ((*frames)[i].status != FrameStatus::kOk) {
-      std::printf("frame %zu: %s\n", i, std::string(FrameStatusName((*frames)[i].status)).c_str());
-      continue;
-    }
+    ASSERT_EQ((*frames)[i].status, FrameStatus::kOk)
+        << "frame " << i << ": " << FrameStatusName((*frames)[i].status);
     ++fitted;
     const Pose2d p = RelabelSidesForYaw((*frames)[i].pose, t.orientation, t.params.torso_yaw_deg());
     const double height_px = t.scale * body_height_m_;
     for (int j = 0; j < kNumJoints; ++j) {
-      errors.push_back(glm::length(p.joints_px[j] - t.joints2d[j]) / height_px);
+      ++candidates;
+      bool visible = true;
+      for (int k = 0; k < kNumSegments; ++k) {
+        const Segment seg = SegmentAt(k);
+        const bool touches = Index(ProximalJoint(seg)) == j || Index(DistalJoint(seg)) == j;
+        if (touches && t.segments[k].visible_fraction < 0.8) visible = false;
+      }
+      if (visible) errors.push_back(glm::length(p.joints_px[j] - t.joints2d[j]) / height_px);
     }
   }
-  ASSERT_GT(unoccluded, 0);
-  EXPECT_EQ(fitted, unoccluded);
-  ASSERT_FALSE(errors.empty());
+  const int unoccluded = static_cast<int>(errors.size());
+  // Enough joints are visible for the median to mean something (the upper arm hanging against
+  // the torso hides the shoulder and elbow on most frames of this profile walk).
+  ASSERT_GT(unoccluded, candidates / 3) << unoccluded << " of " << candidates;
   std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
   const double median = errors[errors.size() / 2];
   std::printf(
-      "e2e: %d scored frames of %zu (all frames: %d), median 2D joint error %.2f%% of height\n",
+      "e2e: %d visible joints of %d on %d fitted frames, median 2D joint error %.2f%% of height\n",
       unoccluded,
-      frames->size(),
-      score_all ? 1 : 0,
+      candidates,
+      fitted,
       100.0 * median);
   EXPECT_LT(median, 0.05);
 
