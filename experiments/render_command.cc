@@ -122,6 +122,7 @@ int RunRender(const RenderArgs& args) {
     std::fprintf(stderr, "silmocap render: %s\n", summary.status().message().c_str());
     return 2;
   }
+  for (const std::string& note : summary->notes) std::fprintf(stderr, "%s\n", note.c_str());
   const std::string& d = summary->out_dir;
   std::printf(
       "silmocap render: %d frames at %.3g fps in %.1f s -> frames %s/frames/, masks %s/masks/, "

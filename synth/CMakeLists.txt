@@ -6,18 +6,21 @@ silmocap_add_library(silmocap_synth
     embree_scene.cc
     ground_truth.cc
     joint_map.cc
+    joint_namings.cc
     library_versions.cc
     motion_source.cc
     render_clip.cc
     render_frame.cc
     render_sequence.cc
     shading.cc
+    t_pose.cc
   DEPS silmocap_core
   PRIVATE_DEPS embree OpenImageIO::OpenImageIO TBB::tbb nlohmann_json::nlohmann_json yaml-cpp
 )
 silmocap_add_test(silmocap_synth_test
   SRCS
     embree_scene_test.cc
+    joint_namings_test.cc
     motion_source_test.cc
     render_frame_test.cc
     render_sequence_test.cc

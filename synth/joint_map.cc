@@ -7,62 +7,12 @@
 #include <glm/geometric.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "synth/joint_namings.h"
+
 namespace silmocap {
 namespace {
 
 constexpr std::string_view kEndSuffix = "/end";
-
-// Source names per model joint in Joint order: head_top, neck, left/right shoulder, elbow, wrist,
-// hip, knee, ankle; the pelvis is left empty (midpoint of the hips).
-JointMap MakeMap(std::string name, std::array<std::string, kNumJoints> source) {
-  JointMap m;
-  m.name = std::move(name);
-  m.source = std::move(source);
-  return m;
-}
-
-JointMap CmuMap() {
-  // CMU's lowerneck sits at the base of the neck below the clavicles; Neck is at shoulder height,
-  // which is where the model's neck joint (the shoulders' level, core/pose.h) belongs.
-  return MakeMap("cmu",
-                 {"Head/end",
-                  "Neck",
-                  "LeftShoulder",
-                  "RightShoulder",
-                  "LeftElbow",
-                  "RightElbow",
-                  "LeftWrist",
-                  "RightWrist",
-                  "LeftHip",
-                  "RightHip",
-                  "LeftKnee",
-                  "RightKnee",
-                  "LeftAnkle",
-                  "RightAnkle",
-                  ""});
-}
-
-JointMap SecondLifeMap() {
-  // The Second Life skeleton's head joint has only the eyes below it (no End Site on the head),
-  // so the head segment runs neck -> head joint: the direction of the upper neck, which the rigid
-  // head follows.
-  return MakeMap("secondlife",
-                 {"head",
-                  "neck",
-                  "lShldr",
-                  "rShldr",
-                  "lForeArm",
-                  "rForeArm",
-                  "lHand",
-                  "rHand",
-                  "lThigh",
-                  "rThigh",
-                  "lShin",
-                  "rShin",
-                  "lFoot",
-                  "rFoot",
-                  ""});
-}
 
 std::string JointNameList() {
   std::string s;
@@ -73,12 +23,64 @@ std::string JointNameList() {
   return s;
 }
 
+// "mobu (MotionBuilder/HumanIK ...), 12 of 14 joints; no match for left_elbow (no joint
+// 'LeftForeArm'; closest in the clip: 'LeftFore_Arm2', 'LeftArm', 'LeftHand'), ..."
+std::string DescribeMismatch(const NamingMatch& m, const BvhClip& clip) {
+  constexpr int kClosest = 3;
+  std::string s = fmt::format("{} ({}), {} of {} joints matched",
+                              m.naming->name,
+                              m.naming->description,
+                              m.matched,
+                              kNumClickedJoints);
+  if (!m.prefix.empty()) s += fmt::format(" (prefix '{}' ignored)", m.prefix);
+  s += "; no match for ";
+  bool first = true;
+  for (int i = 0; i < kNumClickedJoints; ++i) {
+    if (m.problem[i].empty()) continue;
+    std::string closest;
+    for (const std::string& name : ClosestJointNames(clip, m.naming->candidates[i], kClosest)) {
+      closest += fmt::format("{}'{}'", closest.empty() ? "" : ", ", name);
+    }
+    s += fmt::format("{}{} ({}; closest in the clip: {})",
+                     first ? "" : ", ",
+                     JointName(JointAt(i)),
+                     m.problem[i],
+                     closest);
+    first = false;
+  }
+  return s;
+}
+
+// The map of a complete naming match, with the line that tells the user what was chosen.
+JointMap BoundMap(const NamingMatch& m, const std::string& clip_name, const std::string& spec) {
+  JointMap map;
+  map.name = m.naming->name;
+  map.source = m.source;
+  map.selection = fmt::format("{}: joint map {}{} ({})",
+                              clip_name,
+                              spec == map.name ? "" : spec + " -> ",
+                              map.name,
+                              m.naming->description);
+  if (!m.prefix.empty()) map.selection += fmt::format(", prefix '{}' ignored", m.prefix);
+  map.selection += ":";
+  for (int i = 0; i < kNumClickedJoints; ++i) {
+    map.selection += fmt::format(" {}={}", JointName(JointAt(i)), m.source[i]);
+  }
+  return map;
+}
+
 }  // namespace
 
 StatusOr<JointMap> BuiltinJointMap(std::string_view name) {
-  if (name == "cmu") return CmuMap();
-  if (name == "secondlife") return SecondLifeMap();
-  return InvalidArgument("unknown built-in joint map '{}': expected cmu or secondlife", name);
+  const JointNaming* naming = FindNaming(name);
+  if (naming == nullptr) {
+    return InvalidArgument(
+        "unknown built-in joint map '{}': expected one of {}", name, NamingNames());
+  }
+  JointMap m;
+  m.name = naming->name;
+  for (int i = 0; i < kNumClickedJoints; ++i) m.source[i] = naming->candidates[i].front();
+  return m;
 }
 
 StatusOr<JointMap> ParseJointMap(const std::string& text, const std::string& filename) {
@@ -134,8 +136,8 @@ StatusOr<JointMap> ParseJointMap(const std::string& text, const std::string& fil
 StatusOr<JointMap> LoadJointMapFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    return NotFound("joint map '{}': cannot open file (built-in maps: auto, cmu, secondlife)",
-                    path);
+    return NotFound(
+        "joint map '{}': cannot open file (built-in maps: auto, {})", path, NamingNames());
   std::ostringstream ss;
   ss << in.rdbuf();
   return ParseJointMap(ss.str(), path);
@@ -183,17 +185,45 @@ StatusOr<JointMap> SelectJointMap(const std::string& spec,
                                   const BvhClip& clip,
                                   const std::string& clip_name) {
   if (spec == "auto") {
-    for (const JointMap& m : {CmuMap(), SecondLifeMap()}) {
-      if (ResolveJointMap(m, clip, clip_name).ok()) return m;
+    std::vector<NamingMatch> matches;
+    for (const JointNaming& naming : BuiltinNamings()) matches.push_back(MatchNaming(naming, clip));
+    for (const NamingMatch& m : matches) {
+      if (!m.complete()) continue;
+      // A second naming that also fits but binds other joints is worth a word: the user may
+      // want it instead.
+      std::string others;
+      for (const NamingMatch& o : matches) {
+        if (&o != &m && o.complete() && o.source != m.source) others += " " + o.naming->name;
+      }
+      JointMap map = BoundMap(m, clip_name, "auto");
+      if (!others.empty()) {
+        map.selection += fmt::format(" (also fits:{}; pass it as the joint map to use it)", others);
+      }
+      return map;
     }
+    const auto best = std::max_element(
+        matches.begin(), matches.end(), [](const NamingMatch& a, const NamingMatch& b) {
+          return a.matched < b.matched;  // max_element keeps the first of equals
+        });
     return NotFound(
-        "{}: joint map 'auto': the skeleton matches neither the cmu nor the secondlife "
-        "joint names; give a mapping file (see synth/joint_map.h)",
-        clip_name);
+        "{}: joint map 'auto': no built-in naming fits this skeleton (tried {}); closest is {}; "
+        "give a mapping file (format in synth/joint_map.h, templates in data/mocap/maps/)",
+        clip_name,
+        NamingNames(),
+        DescribeMismatch(*best, clip));
   }
-  if (spec == "cmu" || spec == "secondlife") return BuiltinJointMap(spec);
+  if (const JointNaming* naming = FindNaming(spec)) {
+    const NamingMatch m = MatchNaming(*naming, clip);
+    if (!m.complete()) {
+      return NotFound("{}: joint map '{}' does not fit this skeleton: {}",
+                      clip_name,
+                      spec,
+                      DescribeMismatch(m, clip));
+    }
+    return BoundMap(m, clip_name, spec);
+  }
   if (spec.empty())
-    return InvalidArgument("joint map '': expected auto, cmu, secondlife or a file");
+    return InvalidArgument("joint map '': expected auto, {} or a file", NamingNames());
   return LoadJointMapFile(spec);
 }
 

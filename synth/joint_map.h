@@ -13,6 +13,9 @@
 // Keys are core/body_model.h's JointName names; values are joint names of the source file
 // (case-sensitive). Unknown keys, missing keys and non-string values are errors naming the file,
 // line and key; a value naming a joint absent from the clip is reported by ResolveJointMap.
+//
+// Built-in maps are the namings of synth/joint_namings.h (cmu, asf, mobu, biovision, secondlife,
+// biped, unreal), matched against the clip's names ignoring case, separators and a namespace.
 #pragma once
 
 #include <array>
@@ -27,7 +30,10 @@
 namespace silmocap {
 
 struct JointMap {
-  std::string name;  // "cmu", "secondlife" or the mapping file's path
+  std::string name;  // a built-in naming ("cmu", "mobu", ...) or the mapping file's path
+  // How the map was chosen and bound to the clip, one line for the user (stderr): the naming,
+  // the ignored prefix and the source joint of every model joint. Empty for mapping files.
+  std::string selection;
   // Source joint of each model joint, indexed by Joint: "NAME" or "NAME/end". Empty for the
   // pelvis means the midpoint of the left and right hips.
   std::array<std::string, kNumJoints> source;
@@ -35,14 +41,18 @@ struct JointMap {
   std::array<int, kNumJoints> line{};
 };
 
-// The built-in maps: "cmu" (131_xx: LeftHip/LeftKnee/LeftAnkle, Neck, Head/end, ...) and
-// "secondlife" (60_01_scaled: lThigh/lShin/lFoot, neck, head, ...). kInvalidArgument otherwise.
+// A built-in naming with its preferred source name per joint, e.g. "cmu" (131_xx:
+// LeftHip/LeftKnee/LeftAnkle, Neck, Head/end, ...) or "secondlife" (60_01_scaled:
+// lThigh/lShin/lFoot, neck, head/end, ...). kInvalidArgument for other names.
 StatusOr<JointMap> BuiltinJointMap(std::string_view name);
 // Parses mapping-file text; `filename` prefixes errors ("map.yaml:7: ...").
 StatusOr<JointMap> ParseJointMap(const std::string& text, const std::string& filename);
 StatusOr<JointMap> LoadJointMapFile(const std::string& path);
-// "auto" -> the first built-in map whose joints all exist in `clip` (kNotFound if none);
-// "cmu" / "secondlife" -> that map; anything else -> a mapping file path.
+// "auto" -> the first built-in naming (BuiltinNamings order) that matches every model joint of
+// `clip`; kNotFound if none, naming the closest naming, its model joints without a match and
+// the clip's names closest to what was expected. A built-in naming's name -> that naming bound
+// to `clip` (the same error when it does not fit). Anything else -> a mapping file path.
+// The map's `source` holds the clip's own spelling of each joint.
 StatusOr<JointMap> SelectJointMap(const std::string& spec,
                                   const BvhClip& clip,
                                   const std::string& clip_name);

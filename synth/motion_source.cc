@@ -6,20 +6,28 @@
 #include "core/bvh.h"
 #include "core/text_parse.h"
 #include "synth/joint_map.h"
+#include "synth/t_pose.h"
 
 namespace silmocap {
 namespace {
 
 constexpr double kMaxFps = 1000.0;
 
-// Parses all of `s` as an int; false for empty text, trailing characters or overflow.
+// The first frame at `rate` (frames per second) whose pose uses no data of source frame 0:
+// frame k samples time k / rate, interpolating the source frames around it (LoadMotionClip).
+long FirstFrameAfterSourceFrame0(double rate, double frame_time_s, bool resampled) {
+  if (!resampled) return 1;
+  return static_cast<long>(std::ceil(frame_time_s * rate - 1e-9));
+}
+
 }  // namespace
 
 Status MotionOptions::Validate() const {
   if (path.empty()) return InvalidArgument("motion.path = '': must name a BVH file");
   if (joint_map.empty()) {
     return InvalidArgument(
-        "motion.joint_map = '': must be auto, cmu, secondlife or a mapping file");
+        "motion.joint_map = '': must be auto, a built-in naming (cmu, mobu, ...) or a mapping "
+        "file");
   }
   if (!std::isfinite(fps) || fps < 0.0) {
     return InvalidArgument("motion.fps = {}: must be > 0 (0 keeps the clip's own rate)", fps);
@@ -114,6 +122,20 @@ StatusOr<MotionClip> LoadMotionClip(const MotionOptions& options, const BodyDime
   out.joint_map_used = map.name;
   out.source_frames = clip.num_frames;
   out.source_fps = source_fps;
+  if (!map.selection.empty()) out.notes.push_back(map.selection);
+  // A T-pose calibration frame is reported, not dropped: the frame range is the user's choice,
+  // and a clip whose motion really starts in a T-pose must not lose its first frame.
+  out.first_frame_t_pose = IsTPose(MappedJointPositions(BvhForwardKinematics(clip, 0), resolved));
+  const long first_clear = FirstFrameAfterSourceFrame0(rate, clip.frame_time_s, options.fps > 0.0);
+  if (out.first_frame_t_pose && options.start < first_clear) {
+    out.notes.push_back(fmt::format(
+        "{}: frame 0 is a T-pose (arms straight out, legs straight): it is kept; to skip it "
+        "start at frame {} (--frames {}:, motion.start: {})",
+        options.path,
+        first_clear,
+        first_clear,
+        first_clear));
+  }
   for (long k = options.start; k < end; k += options.step) {
     BvhLocalPose local;
     double t = 0.0;

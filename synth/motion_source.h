@@ -13,10 +13,11 @@
 
 namespace silmocap {
 
-// Which source joints define each model joint. Built-in maps exist for the CMU skeletons shipped
-// in data/mocap/ ("cmu" for 131_xx: LeftHip/LeftKnee/...; "secondlife" for 60_01_scaled:
-// hip/lThigh/lShin/...); "auto" picks one by the joint names found in the file; any other value
-// is a path to a mapping file (format documented in synth/joint_map.h).
+// Which source joints define each model joint: "auto" picks a built-in naming by the joint names
+// found in the file (synth/joint_namings.h: CMU, CMU ASF, MotionBuilder/HumanIK/Mixamo,
+// Biovision, Second Life, 3ds Max Biped, Unreal; case, separators and namespaces ignored); a
+// naming's name ("cmu", "mobu", ...) forces it; any other value is a path to a mapping file
+// (format documented in synth/joint_map.h).
 struct MotionOptions {
   std::string path;  // BVH file
   std::string joint_map = "auto";
@@ -44,9 +45,15 @@ struct MotionClip {
   double fps = 0.0;                   // rate of `poses` (after resampling and step)
   std::vector<double> source_time_s;  // time in the source clip of each pose
   std::string source_path;
-  std::string joint_map_used;  // "cmu", "secondlife" or the mapping file
+  std::string joint_map_used;  // the naming ("cmu", "mobu", ...) or the mapping file
   int source_frames = 0;       // frames in the source clip
   double source_fps = 0.0;
+  // The source clip's frame 0 is a T-pose (synth/t_pose.h), whether or not the frame range
+  // selects it.
+  bool first_frame_t_pose = false;
+  // What the caller should tell the user (stderr), one line each: the joint map chosen and how
+  // it was bound; a T-pose first frame inside the selected range and the start that skips it.
+  std::vector<std::string> notes;
 };
 
 // Loads, resamples and retargets. `body` is only used for the root-position scaling.

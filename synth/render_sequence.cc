@@ -7,7 +7,9 @@ StatusOr<RenderSummary> RenderSequence(const RenderOptions& options,
                                        const std::function<void(int done, int total)>& progress) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   SILMOCAP_ASSIGN_OR_RETURN(MotionClip clip, LoadMotionClip(options.motion, RenderBody(options)));
-  return RenderClip(clip, options, out_dir, progress);
+  SILMOCAP_ASSIGN_OR_RETURN(RenderSummary summary, RenderClip(clip, options, out_dir, progress));
+  summary.notes = clip.notes;
+  return summary;
 }
 
 }  // namespace silmocap

@@ -50,6 +50,7 @@ struct RenderSummary {
   double fps = 0.0;
   double seconds = 0.0;
   std::string out_dir;
+  std::vector<std::string> notes;  // MotionClip::notes (joint map chosen, T-pose), for stderr
 };
 
 // The body a render uses: Table1Body(body_height_m, torso_depth_ratio), perturbed by
