@@ -61,8 +61,8 @@ struct RawImage {
   std::vector<uint8_t> pixels;
 };
 
-// Opens, validates the header, then reads all channels as 8 bit.
-StatusOr<RawImage> ReadRaw(const std::string& path) {
+// Opens `path` and checks its header against the limits (HOUSE_STYLE: before any pixel).
+StatusOr<std::unique_ptr<OIIO::ImageInput>> OpenChecked(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return NotFound("{}: no such file", path);
   if (std::filesystem::is_directory(path, ec)) return DataLoss("{}: is a directory", path);
@@ -71,18 +71,25 @@ StatusOr<RawImage> ReadRaw(const std::string& path) {
     return DataLoss("{}: not a readable image: {}", path, OIIO::geterror());
   }
   const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width < 1 || spec.width > kMaxImageSidePx || spec.height < 1 ||
+      spec.height > kMaxImageSidePx) {
+    return DataLoss(
+        "{}: image size {}x{} outside [1, {}]", path, spec.width, spec.height, kMaxImageSidePx);
+  }
+  if (spec.nchannels < 1 || spec.nchannels > kMaxImageChannels) {
+    return DataLoss("{}: {} channels, must be in [1, {}]", path, spec.nchannels, kMaxImageChannels);
+  }
+  return in;
+}
+
+// Opens, validates the header, then reads all channels as 8 bit.
+StatusOr<RawImage> ReadRaw(const std::string& path) {
+  SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<OIIO::ImageInput> in, OpenChecked(path));
+  const OIIO::ImageSpec& spec = in->spec();
   RawImage raw;
   raw.width = spec.width;
   raw.height = spec.height;
   raw.channels = spec.nchannels;
-  if (raw.width < 1 || raw.width > kMaxImageSidePx || raw.height < 1 ||
-      raw.height > kMaxImageSidePx) {
-    return DataLoss(
-        "{}: image size {}x{} outside [1, {}]", path, raw.width, raw.height, kMaxImageSidePx);
-  }
-  if (raw.channels < 1 || raw.channels > kMaxImageChannels) {
-    return DataLoss("{}: {} channels, must be in [1, {}]", path, raw.channels, kMaxImageChannels);
-  }
   raw.pixels.resize(static_cast<size_t>(raw.width) * raw.height * raw.channels);
   if (!in->read_image(0, 0, 0, raw.channels, OIIO::TypeDesc::UINT8, raw.pixels.data())) {
     return DataLoss("{}: corrupt or truncated image: {}", path, in->geterror());
@@ -96,6 +103,19 @@ uint8_t Luma(uint8_t r, uint8_t g, uint8_t b) {
 }
 
 }  // namespace
+
+StatusOr<ImageInfo> ReadImageInfo(const std::string& path) {
+  SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<OIIO::ImageInput> in, OpenChecked(path));
+  const OIIO::ImageSpec& spec = in->spec();
+  ImageInfo info;
+  info.width = spec.width;
+  info.height = spec.height;
+  info.channels = spec.nchannels;
+  info.bits_per_channel = static_cast<int>(spec.format.size()) * 8;
+  info.format = in->format_name();
+  in->close();
+  return info;
+}
 
 Status WritePng(const std::string& path, const ImageRgb8& image) {
   return WritePngPixels(path, image.width, image.height, 3, image.pixels);

@@ -26,6 +26,19 @@ inline constexpr int kMaxImageChannels = 4;    // channel count in [1, kMaxImage
 Status WritePng(const std::string& path, const ImageRgb8& image);
 Status WritePng(const std::string& path, const ImageGray8& image);
 
+// What an image file's header says, read without decoding any pixel.
+struct ImageInfo {
+  int width = 0;
+  int height = 0;
+  int channels = 0;          // 1 gray, 2 gray + alpha, 3 RGB, 4 RGBA
+  int bits_per_channel = 0;  // 8, 16, 32, ...
+  std::string format;        // OpenImageIO's format name: "png", "jpeg", "bmp", ...
+};
+// Opens `path` and reads its header only. kNotFound for a missing file; kDataLoss for a file no
+// image reader accepts or whose size or channel count is outside the limits above; the message
+// names the file.
+StatusOr<ImageInfo> ReadImageInfo(const std::string& path);
+
 // Reads any format OpenImageIO knows (PNG, JPEG, ...) as 8-bit RGB: gray is replicated to three
 // channels, alpha is dropped. kNotFound for a missing file; kDataLoss for a corrupt or truncated
 // file or one outside the limits above; the message names the file.

@@ -63,6 +63,24 @@ TEST(ImageIo, GrayRoundTripAndConversions) {
   EXPECT_EQ(cg->pixels[0], 124);  // 0.299*200 + 0.587*100 + 0.114*50 = 124.2
 }
 
+TEST(ImageIo, InfoReadsTheHeaderOnly) {
+  const std::string path = TempPath("info.png");
+  ASSERT_TRUE(WritePng(path, Gradient(37, 23)).ok());
+  auto info = ReadImageInfo(path);
+  ASSERT_TRUE(info.ok()) << info.status().message();
+  EXPECT_EQ(info->width, 37);
+  EXPECT_EQ(info->height, 23);
+  EXPECT_EQ(info->channels, 3);
+  EXPECT_EQ(info->bits_per_channel, 8);
+  EXPECT_EQ(info->format, "png");
+  EXPECT_EQ(ReadImageInfo(TempPath("no_such.png")).status().code(), StatusCode::kNotFound);
+  const std::string text = TempPath("text.png");
+  std::ofstream(text) << "not an image";
+  auto bad = ReadImageInfo(text);
+  EXPECT_EQ(bad.status().code(), StatusCode::kDataLoss);
+  EXPECT_NE(bad.status().message().find(text), std::string::npos);
+}
+
 TEST(ImageIo, MissingFileIsNotFoundAndNamed) {
   auto r = ReadImageRgb("/nonexistent/dir/x.png");
   ASSERT_FALSE(r.ok());

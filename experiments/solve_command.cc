@@ -68,6 +68,8 @@ Status RunSolve(const SolveArgs& args) {
             *source, options, [&](int done) { progress.Update(done); }, {}, &inputs));
     progress.Finish();
   }
+  // Skipped files, a truncated video: known once the input has been read.
+  for (const std::string& note : source->notes()) std::fprintf(stderr, "%s\n", note.c_str());
   std::vector<int> keys = SelectKeyframes(frames, options.keyframes);
   // The inputs must name frames of this input; a frame where the user placed joints is
   // reconstructed as a key frame (otherwise those joints would go unused without a word).
@@ -102,6 +104,7 @@ Status RunSolve(const SolveArgs& args) {
   j["fps"] = fps;
   j["frames"] = frames.size();
   j["no_performer_frames"] = no_performer;
+  j["input_notes"] = source->notes();
   j["keyframes"] = keys;
   nlohmann::ordered_json opts;
   for (const auto& [k, v] : ListSolverOptions(options)) opts[k] = v;

@@ -11,6 +11,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
+
+#include "core/image_io.h"
 
 namespace silmocap {
 namespace {
@@ -22,12 +25,61 @@ namespace fs = std::filesystem;
 // opening).
 constexpr int kMaxFrameSidePx = 16384;
 
+// Formats both OpenImageIO (headers, core/image_io.h) and OpenCV (pixels)
+// read in Debian 12's builds.
+constexpr std::string_view kImageExtensions = "png, jpg, jpeg, bmp, tif, tiff, ppm, pgm, pnm";
+
 bool IsImageExtension(const fs::path& p) {
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) {
     return static_cast<char>(std::tolower(c));
   });
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp";
+  for (std::string_view e :
+       {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".ppm", ".pgm", ".pnm"}) {
+    if (ext == e) return true;
+  }
+  return false;
+}
+
+// Natural order: runs of digits compare by value (frame2 < frame10), other
+// characters by byte; equal values with more leading zeros go first, so the
+// order is total.
+bool NaturalLess(const std::string& a, const std::string& b) {
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const bool da = std::isdigit(static_cast<unsigned char>(a[i])) != 0;
+    const bool db = std::isdigit(static_cast<unsigned char>(b[j])) != 0;
+    if (da && db) {
+      size_t ei = i, ej = j;
+      while (ei < a.size() && std::isdigit(static_cast<unsigned char>(a[ei]))) ++ei;
+      while (ej < b.size() && std::isdigit(static_cast<unsigned char>(b[ej]))) ++ej;
+      size_t zi = i, zj = j;  // skip leading zeros
+      while (zi + 1 < ei && a[zi] == '0') ++zi;
+      while (zj + 1 < ej && b[zj] == '0') ++zj;
+      if (ei - zi != ej - zj) return ei - zi < ej - zj;
+      const int c = a.compare(zi, ei - zi, b, zj, ej - zj);
+      if (c != 0) return c < 0;
+      if (ei - i != ej - j) return ei - i > ej - j;
+      i = ei;
+      j = ej;
+      continue;
+    }
+    if (a[i] != b[j]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
+    ++i;
+    ++j;
+  }
+  return a.size() - i < b.size() - j;
+}
+
+// "a.txt, b.db and 3 more".
+std::string ListSome(const std::vector<std::string>& names) {
+  constexpr size_t kShown = 3;
+  std::string s;
+  for (size_t k = 0; k < names.size() && k < kShown; ++k) {
+    s += fmt::format("{}'{}'", k == 0 ? "" : ", ", names[k]);
+  }
+  if (names.size() > kShown) s += fmt::format(" and {} more", names.size() - kShown);
+  return s;
 }
 
 // Converts a decoded OpenCV frame (BGR, BGRA or gray; 8 or 16 bit) to RGB.
@@ -96,20 +148,20 @@ Status CheckSameSize(const ImageRgb8& frame, int width, int height, const std::s
 // A folder of images, sorted by file name.
 class FolderSource final : public FrameSource {
  public:
-  FolderSource(std::string folder, std::vector<std::string> files)
-      : folder_(std::move(folder)), files_(std::move(files)) {}
+  // `width` x `height`: every image's size by its header (checked at Open).
+  FolderSource(std::string folder, std::vector<std::string> files, int width, int height)
+      : folder_(std::move(folder)), files_(std::move(files)), width_(width), height_(height) {}
+
+  void Note(std::string note) { AddNote(std::move(note)); }
 
   StatusOr<bool> Next(ImageRgb8* frame) override {
     if (position_ >= static_cast<int>(files_.size())) return false;
     const std::string& file = files_[position_];
     const std::string what = fmt::format("image '{}' (frame {})", file, position_);
     SILMOCAP_ASSIGN_OR_RETURN(ImageRgb8 rgb, ReadImage(file, what));
-    if (position_ == 0) {
-      width_ = rgb.width;
-      height_ = rgb.height;
-    } else {
-      SILMOCAP_RETURN_IF_ERROR(CheckSameSize(rgb, width_, height_, what));
-    }
+    // The header said otherwise (the file changed since Open, or the decoders
+    // disagree): still one size for every frame.
+    SILMOCAP_RETURN_IF_ERROR(CheckSameSize(rgb, width_, height_, what));
     *frame = std::move(rgb);
     ++position_;
     return true;
@@ -144,7 +196,12 @@ class VideoSource final : public FrameSource {
     has_pending_ = false;
     try {
       capture_.release();
-      if (!capture_.open(path_) || !capture_.isOpened()) {
+      // FFmpeg explicitly where it is built in: with CAP_ANY a failed open falls
+      // through to the image-sequence backend, which reads "%03d" in a name as
+      // a pattern and logs unrelated errors.
+      const int api =
+          cv::videoio_registry::hasBackend(cv::CAP_FFMPEG) ? cv::CAP_FFMPEG : cv::CAP_ANY;
+      if (!capture_.open(path_, api) || !capture_.isOpened()) {
         return DataLoss("video '{}': cannot be opened (not a video or unsupported codec)", path_);
       }
       cv::Mat decoded;
@@ -155,6 +212,10 @@ class VideoSource final : public FrameSource {
             path_);
       }
       SILMOCAP_ASSIGN_OR_RETURN(pending_, ToRgb(decoded, FrameName(0)));
+      // Only used to notice a video that ends early; frames are counted by
+      // reading.
+      const double declared = capture_.get(cv::CAP_PROP_FRAME_COUNT);
+      declared_frames_ = declared >= 1.0 && declared < 1e9 ? static_cast<long>(declared) : 0;
     } catch (const cv::Exception& e) {
       return DataLoss("video '{}': OpenCV failed to open or decode it: {}", path_, e.what());
     }
@@ -179,6 +240,15 @@ class VideoSource final : public FrameSource {
       // decode; both end the sequence here, as for any player.
       if (!capture_.isOpened() || !capture_.read(decoded) || decoded.empty()) {
         finished_ = true;
+        if (position_ < declared_frames_) {
+          AddNote(fmt::format(
+              "video '{}': decoding stopped after {} frames but the file declares {}: it looks "
+              "truncated or damaged; the {} frames before the cut are used",
+              path_,
+              position_,
+              declared_frames_,
+              position_));
+        }
         return false;
       }
       SILMOCAP_ASSIGN_OR_RETURN(ImageRgb8 rgb, ToRgb(decoded, FrameName(position_)));
@@ -210,9 +280,74 @@ class VideoSource final : public FrameSource {
   bool finished_ = false;
   int position_ = 0;
   int width_ = 0, height_ = 0;
+  long declared_frames_ = 0;  // the container's frame count, 0 if unknown
 };
 
+// Lists the frames of a folder (natural order) and the files skipped; checks
+// every image's header: readable, and all of one size.
+StatusOr<std::unique_ptr<FrameSource>> OpenFolder(const std::string& path) {
+  std::vector<std::string> files, skipped;
+  std::error_code ec;
+  for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code file_ec;
+    if (!it->is_regular_file(file_ec)) continue;  // sub-folders, sockets, ...
+    const std::string name = it->path().filename().string();
+    if (IsImageExtension(it->path())) {
+      files.push_back(it->path().string());
+    } else if (name.empty() || name[0] != '.') {
+      skipped.push_back(name);
+    }
+  }
+  if (ec) return NotFound("frame folder '{}': cannot be listed: {}", path, ec.message());
+  if (files.empty()) {
+    return NotFound("frame folder '{}': contains no images ({})", path, kImageExtensions);
+  }
+  std::sort(files.begin(), files.end(), NaturalLess);
+  std::sort(skipped.begin(), skipped.end(), NaturalLess);
+  int width = 0, height = 0;
+  for (size_t i = 0; i < files.size(); ++i) {
+    StatusOr<ImageInfo> info = ReadImageInfo(files[i]);
+    if (!info.ok()) {
+      return Status(
+          StatusCode::kDataLoss,
+          fmt::format("frame folder '{}': frame {}: {}", path, i, info.status().message()));
+    }
+    if (i == 0) {
+      width = info->width;
+      height = info->height;
+    } else if (info->width != width || info->height != height) {
+      return InvalidArgument(
+          "frame folder '{}': image '{}' (frame {}) is {}x{} but the first image '{}' is {}x{}: "
+          "every frame must have the same size",
+          path,
+          files[i],
+          i,
+          info->width,
+          info->height,
+          files[0],
+          width,
+          height);
+    }
+  }
+  auto source = std::make_unique<FolderSource>(path, std::move(files), width, height);
+  if (!skipped.empty()) {
+    source->Note(
+        fmt::format("frame folder '{}': skipped {} file{} without an image extension ({}): {}",
+                    path,
+                    skipped.size(),
+                    skipped.size() == 1 ? "" : "s",
+                    kImageExtensions,
+                    ListSome(skipped)));
+  }
+  return std::unique_ptr<FrameSource>(std::move(source));
+}
+
 }  // namespace
+
+void FrameSource::AddNote(std::string note) {
+  if (std::find(notes_.begin(), notes_.end(), note) == notes_.end())
+    notes_.push_back(std::move(note));
+}
 
 StatusOr<std::unique_ptr<FrameSource>> FrameSource::Open(const std::string& path) {
   std::error_code ec;
@@ -220,23 +355,7 @@ StatusOr<std::unique_ptr<FrameSource>> FrameSource::Open(const std::string& path
   if (path.empty() || ec || !fs::exists(st)) {
     return NotFound("frame source '{}': no such file or folder", path);
   }
-  if (fs::is_directory(st)) {
-    std::vector<std::string> files;
-    for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
-      std::error_code file_ec;
-      if (it->is_regular_file(file_ec) && IsImageExtension(it->path())) {
-        files.push_back(it->path().string());
-      }
-    }
-    if (ec) return NotFound("frame folder '{}': cannot be listed: {}", path, ec.message());
-    if (files.empty()) {
-      return NotFound("frame folder '{}': contains no images (png, jpg, jpeg, bmp)", path);
-    }
-    // Sorted by name: a render's frames are zero-padded (000000.png ...), so
-    // this is frame order.
-    std::sort(files.begin(), files.end());
-    return std::unique_ptr<FrameSource>(new FolderSource(path, std::move(files)));
-  }
+  if (fs::is_directory(st)) return OpenFolder(path);
   if (!fs::is_regular_file(st)) {
     return InvalidArgument("frame source '{}': neither a regular file nor a folder", path);
   }
