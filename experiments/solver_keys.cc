@@ -174,6 +174,23 @@ const std::vector<Key>& Keys() {
                  [](const SolverOptions& o) {
                    return std::string(InterpolationModeName(o.interpolation));
                  }});
+    k.push_back(
+        DoubleKey("tracking.max_jump_fraction", SILMOCAP_FIELD(tracking.max_jump_fraction)));
+    k.push_back(IntKey("tracking.max_missed_frames", SILMOCAP_FIELD(tracking.max_missed_frames)));
+    k.push_back(IntKey("tracking.ghost_frames", SILMOCAP_FIELD(tracking.ghost_frames)));
+    k.push_back(DoubleKey("tracking.static_motion_fraction",
+                          SILMOCAP_FIELD(tracking.static_motion_fraction)));
+    k.push_back({"performer",
+                 [](SolverOptions* o, const std::string& t) -> std::string {
+                   const Status s = ParsePerformerSpec(t, &o->performer);
+                   return s.ok() ? "" : s.message();
+                 },
+                 [](const SolverOptions& o) { return PerformerSpecString(o.performer); }});
+    k.push_back(IntKey("performer.min_track_frames", SILMOCAP_FIELD(performer.min_track_frames)));
+    k.push_back(
+        DoubleKey("performer.min_upright_ratio", SILMOCAP_FIELD(performer.min_upright_ratio)));
+    k.push_back(
+        DoubleKey("performer.min_travel_heights", SILMOCAP_FIELD(performer.min_travel_heights)));
     return k;
   }();
   return keys;

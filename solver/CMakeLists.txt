@@ -11,6 +11,12 @@ silmocap_add_library(silmocap_solver
     background.cc
     frame_source.cc
     silhouette.cc
+    # several people: components, tracks, the performer (issue 13)
+    blob_tracker.cc
+    components.cc
+    performer.cc
+    tracked_solve.cc
+    tracking_front_end.cc
     # 3D lift, key frames, the pipeline and its outputs (Sec. 3.4)
     interpolation.cc
     keyframes.cc

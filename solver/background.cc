@@ -236,6 +236,30 @@ class AdaptiveModel final : public BackgroundModel {
     return out;
   }
 
+  Status AbsorbRegion(const ImageRgb8& frame, const ImageGray8& region) override {
+    if (!initialized_) return FailedPrecondition("background: AbsorbRegion before the first Apply");
+    SILMOCAP_RETURN_IF_ERROR(CheckFrame(frame, width_, height_, "absorb"));
+    if (region.width != width_ || region.height != height_ ||
+        region.pixels.size() != static_cast<size_t>(width_) * height_) {
+      return InvalidArgument("background absorb: region {}x{} differs from the frame's {}x{}",
+                             region.width,
+                             region.height,
+                             width_,
+                             height_);
+    }
+    try {
+      const cv::Mat mask(height_, width_, CV_8UC1, const_cast<uint8_t*>(region.pixels.data()));
+      // Into the float accumulator, so the rest of the estimate keeps its precision.
+      cv::Mat frame32;
+      WrapRgb(frame).convertTo(frame32, CV_32FC3);
+      frame32.copyTo(background32_, mask);
+      background32_.convertTo(background8_, CV_8UC3);
+    } catch (const cv::Exception& e) {
+      return Internal("background: OpenCV failed: {}", e.what());
+    }
+    return Status::Ok();
+  }
+
   ImageRgb8 Background() const override {
     if (initialized_) return ToImageRgb8(background8_);
     if (warmup_.empty()) return ImageRgb8();
@@ -357,6 +381,10 @@ class OpenCvModel final : public BackgroundModel {
       return Internal("background: OpenCV failed: {}", e.what());
     }
     return out;
+  }
+
+  Status AbsorbRegion(const ImageRgb8& /*frame*/, const ImageGray8& /*region*/) override {
+    return Status::Ok();
   }
 
   ImageRgb8 Background() const override {

@@ -83,6 +83,12 @@ class BackgroundModel {
   virtual StatusOr<ImageGray8> Apply(const ImageRgb8& frame, double threshold) = 0;
   // The current background estimate (RGB); empty before the first Learn.
   virtual ImageRgb8 Background() const = 0;
+  // Makes `region` (non-zero pixels of a frame-sized mask) background now: the estimate takes
+  // `frame`'s pixels there. For ghosts and parked objects that the tracker found still for
+  // tracking.ghost_frames (solver/blob_tracker.h), which the Collins/median update never
+  // absorbs because it does not adapt under the foreground. MOG2/KNN absorb still regions by
+  // themselves and ignore the call. Errors: before the first Apply, or a size mismatch.
+  virtual Status AbsorbRegion(const ImageRgb8& frame, const ImageGray8& region) = 0;
 };
 
 // Reads the first `warmup_frames` frames of `source` (fewer if it is shorter)

@@ -13,6 +13,7 @@
 #include "core/image_io.h"
 #include "solver/interpolation.h"
 #include "solver/overlay.h"
+#include "solver/tracking_front_end.h"
 
 namespace silmocap {
 namespace {
@@ -53,7 +54,29 @@ Status SolverOptions::Validate() const {
   SILMOCAP_RETURN_IF_ERROR(fit2d.Validate());
   SILMOCAP_RETURN_IF_ERROR(lift3d.Validate());
   SILMOCAP_RETURN_IF_ERROR(keyframes.Validate());
+  SILMOCAP_RETURN_IF_ERROR(tracking.Validate());
+  SILMOCAP_RETURN_IF_ERROR(performer.Validate());
   return Status::Ok();
+}
+
+Status FitFrameSilhouette(const ImageGray8& mask,
+                          int frame,
+                          const SolverOptions& options,
+                          const UserInputs* inputs,
+                          Frame2d* result) {
+  StatusOr<Pose2d> pose = FitPose2d(mask, options.fit2d);
+  if (pose.ok()) {
+    result->pose = *pose;
+    if (inputs != nullptr) {
+      ApplyOrientationPrior(inputs->OrientationAt(frame), options.fit2d, &result->pose);
+    }
+    return Status::Ok();
+  }
+  if (pose.status().code() == StatusCode::kFailedPrecondition) {
+    result->status = "no_performer";  // the fit found nothing to fit: a per-frame status
+    return Status::Ok();
+  }
+  return pose.status();
 }
 
 StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source,
@@ -80,17 +103,9 @@ StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source,
     if (!s.performer_found) {
       result.status = "no_performer";
     } else {
-      StatusOr<Pose2d> pose = FitPose2d(s.mask, options.fit2d);
-      if (pose.ok()) {
-        result.pose = *pose;
-        if (inputs != nullptr) {
-          ApplyOrientationPrior(inputs->OrientationAt(index), options.fit2d, &result.pose);
-        }
-      } else if (pose.status().code() == StatusCode::kFailedPrecondition) {
-        result.status = "no_performer";  // the fit found nothing to fit: a per-frame status
-      } else {
-        return pose.status().WithContext(fmt::format("{} frame {}", source.description(), index));
-      }
+      SILMOCAP_RETURN_IF_ERROR(
+          FitFrameSilhouette(s.mask, index, options, inputs, &result)
+              .WithContext(fmt::format("{} frame {}", source.description(), index)));
     }
     result.time_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -236,21 +251,47 @@ Status WriteSolveOutputs(FrameSource& source,
   }
 
   SILMOCAP_RETURN_IF_ERROR(source.Rewind());
-  SILMOCAP_ASSIGN_OR_RETURN(Silhouetter sil, StartSilhouettes(source, options));
+  // Frames fitted to a track (solver/tracked_solve.h) show that track's silhouette, from the
+  // same deterministic tracking front end; others re-extract the single-component silhouette.
+  const bool tracked =
+      std::any_of(frames.begin(), frames.end(), [](const Frame2d& f) { return f.track_id > 0; });
+  Silhouetter sil;
+  std::unique_ptr<TrackingFrontEnd> front;
+  if (tracked) {
+    SILMOCAP_ASSIGN_OR_RETURN(
+        front,
+        TrackingFrontEnd::Start(source, options.background, options.silhouette, options.tracking));
+  } else {
+    SILMOCAP_ASSIGN_OR_RETURN(sil, StartSilhouettes(source, options));
+  }
   std::unique_ptr<ContactSheet> sheet;
   ImageRgb8 frame;
   for (size_t index = 0; index < solved.size(); ++index) {
-    SILMOCAP_ASSIGN_OR_RETURN(const bool more, source.Next(&frame));
-    if (!more) {
+    StatusOr<bool> more = false;
+    if (tracked) {
+      more = front->Next();
+      if (more.ok() && *more) frame = front->frame();
+    } else {
+      more = source.Next(&frame);
+    }
+    if (!more.ok()) return more.status();
+    if (!*more) {
       return FailedPrecondition("{}: ended after {} frames on the second pass (expected {})",
                                 source.description(),
                                 index,
                                 solved.size());
     }
     // Re-extract the silhouette (same options, same warm-up: the same mask as the 2D pass).
-    SILMOCAP_ASSIGN_OR_RETURN(ImageGray8 fg, sil.model->Apply(frame, options.silhouette.threshold));
-    SILMOCAP_ASSIGN_OR_RETURN(SilhouetteResult s, sil.extractor->Extract(fg));
-    const ImageRgb8 overlay = DrawOverlay(frame, s.mask, solved[index]);
+    ImageGray8 mask;
+    if (tracked) {
+      mask = front->Mask(frames[index].track_id);
+    } else {
+      SILMOCAP_ASSIGN_OR_RETURN(ImageGray8 fg,
+                                sil.model->Apply(frame, options.silhouette.threshold));
+      SILMOCAP_ASSIGN_OR_RETURN(SilhouetteResult s, sil.extractor->Extract(fg));
+      mask = std::move(s.mask);
+    }
+    const ImageRgb8 overlay = DrawOverlay(frame, mask, solved[index]);
     SILMOCAP_RETURN_IF_ERROR(
         WritePng((overlay_dir / fmt::format("{:06d}.png", index)).string(), overlay));
     auto it = std::find(tiles.begin(), tiles.end(), solved[index].frame);

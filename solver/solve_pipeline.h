@@ -15,10 +15,12 @@
 #include "core/status.h"
 #include "core/user_inputs.h"
 #include "solver/background.h"
+#include "solver/blob_tracker.h"
 #include "solver/fit2d.h"
 #include "solver/frame_source.h"
 #include "solver/keyframes.h"
 #include "solver/lift3d.h"
+#include "solver/performer.h"
 #include "solver/silhouette.h"
 
 namespace silmocap {
@@ -31,6 +33,10 @@ struct SolverOptions {
   Lift3dOptions lift3d;
   KeyframeOptions keyframes;
   InterpolationMode interpolation = InterpolationMode::kLinear;
+  // Tracks of foreground components and the choice of performer (solver/tracked_solve.h; used
+  // by `silmocap solve`, not by Solve2dSequence).
+  TrackerOptions tracking;
+  PerformerOptions performer;
   Status Validate() const;
 };
 
@@ -42,7 +48,19 @@ struct Frame2d {
   BoundingBox box;
   int silhouette_area_px = 0;
   double time_ms = 0.0;  // background + silhouette + fit time for this frame
+  // The track whose silhouette was fitted (solver/tracked_solve.h); 0 for Solve2dSequence's
+  // single-component silhouettes and for frames without a performer.
+  int track_id = 0;
 };
+
+// Fits the 2D model to one frame's silhouette `mask` into `result` (pose, or status
+// "no_performer" when the fit finds nothing to fit), with the user's orientation at `frame`
+// as a prior when `inputs` is given. Other fit errors are returned.
+Status FitFrameSilhouette(const ImageGray8& mask,
+                          int frame,
+                          const SolverOptions& options,
+                          const UserInputs* inputs,
+                          Frame2d* result);
 
 using ProgressCallback = std::function<void(int frames_done)>;
 // Called once per frame of the 2D pass with the frame index, the performer's silhouette (0/255,

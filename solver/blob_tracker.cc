@@ -1,0 +1,233 @@
+#include "solver/blob_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include <opencv2/video/tracking.hpp>
+
+namespace silmocap {
+namespace {
+
+// A left-over component is a fragment of a track when at least this fraction of its box lies
+// inside the track's predicted box (grown by kFragmentMargin of its height on every side).
+constexpr double kFragmentInside = 0.6;
+constexpr double kFragmentMargin = 0.15;
+
+double Iou(const BoundingBox& a, const BoundingBox& b) {
+  const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+  const int x1 = std::min(a.x + a.width, b.x + b.width);
+  const int y1 = std::min(a.y + a.height, b.y + b.height);
+  if (x1 <= x0 || y1 <= y0) return 0.0;
+  const double inter = static_cast<double>(x1 - x0) * (y1 - y0);
+  return inter / (static_cast<double>(a.width) * a.height +
+                  static_cast<double>(b.width) * b.height - inter);
+}
+
+// Fraction of `inner`'s area inside `outer`.
+double InsideFraction(const BoundingBox& inner, const BoundingBox& outer) {
+  const int x0 = std::max(inner.x, outer.x), y0 = std::max(inner.y, outer.y);
+  const int x1 = std::min(inner.x + inner.width, outer.x + outer.width);
+  const int y1 = std::min(inner.y + inner.height, outer.y + outer.height);
+  if (x1 <= x0 || y1 <= y0) return 0.0;
+  return static_cast<double>(x1 - x0) * (y1 - y0) /
+         (static_cast<double>(inner.width) * inner.height);
+}
+
+BoundingBox Union(const BoundingBox& a, const BoundingBox& b) {
+  const int x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  const int x1 = std::max(a.x + a.width, b.x + b.width);
+  const int y1 = std::max(a.y + a.height, b.y + b.height);
+  return BoundingBox{x0, y0, x1 - x0, y1 - y0};
+}
+
+struct Track {
+  int id = 0;
+  cv::KalmanFilter kalman;
+  BoundingBox box;            // last observed
+  double cx = 0.0, cy = 0.0;  // last observed centroid
+  int missed = 0;             // frames since last seen
+  // Still period: where it began and how many frames it has lasted.
+  double anchor_x = 0.0, anchor_y = 0.0;
+  int still_frames = 0;
+  // This frame's prediction.
+  double pred_x = 0.0, pred_y = 0.0;
+  BoundingBox pred_box;
+};
+
+// Constant-velocity model on the centroid: state (x, y, vx, vy), measurement (x, y), one frame
+// per step. Process noise lets a walker change speed within a few frames; measurement noise of a
+// pixel or two covers the centroid jitter of a segmented silhouette.
+cv::KalmanFilter MakeKalman(double x, double y) {
+  cv::KalmanFilter k(4, 2, 0, CV_64F);
+  k.transitionMatrix = (cv::Mat_<double>(4, 4) << 1, 0, 1, 0, 0, 1, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1);
+  cv::setIdentity(k.measurementMatrix);
+  cv::setIdentity(k.processNoiseCov, cv::Scalar::all(0.5));
+  cv::setIdentity(k.measurementNoiseCov, cv::Scalar::all(2.0));
+  cv::setIdentity(k.errorCovPost, cv::Scalar::all(10.0));
+  k.statePost = (cv::Mat_<double>(4, 1) << x, y, 0.0, 0.0);
+  return k;
+}
+
+}  // namespace
+
+Status TrackerOptions::Validate() const {
+  if (!(max_jump_fraction > 0.0 && max_jump_fraction <= 5.0)) {
+    return InvalidArgument("tracking.max_jump_fraction = {}: must be in (0, 5]", max_jump_fraction);
+  }
+  if (max_missed_frames < 0 || max_missed_frames > 1000) {
+    return InvalidArgument("tracking.max_missed_frames = {}: must be in [0, 1000]",
+                           max_missed_frames);
+  }
+  if (ghost_frames < 0 || ghost_frames > 100000) {
+    return InvalidArgument("tracking.ghost_frames = {}: must be in [0, 100000] (0 = never)",
+                           ghost_frames);
+  }
+  if (!(static_motion_fraction >= 0.0 && static_motion_fraction <= 1.0)) {
+    return InvalidArgument("tracking.static_motion_fraction = {}: must be in [0, 1]",
+                           static_motion_fraction);
+  }
+  return Status::Ok();
+}
+
+struct BlobTracker::Impl {
+  TrackerOptions options;
+  std::vector<Track> tracks;  // alive, by id
+  int next_id = 1;
+};
+
+BlobTracker::BlobTracker(const TrackerOptions& options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+}
+BlobTracker::~BlobTracker() = default;
+BlobTracker::BlobTracker(BlobTracker&&) noexcept = default;
+BlobTracker& BlobTracker::operator=(BlobTracker&&) noexcept = default;
+
+int BlobTracker::active_tracks() const { return static_cast<int>(impl_->tracks.size()); }
+
+void BlobTracker::EndTrack(int track_id) {
+  auto& t = impl_->tracks;
+  t.erase(std::remove_if(t.begin(), t.end(), [&](const Track& x) { return x.id == track_id; }),
+          t.end());
+}
+
+std::vector<TrackObservation> BlobTracker::Update(
+    const std::vector<ForegroundComponent>& components) {
+  const TrackerOptions& o = impl_->options;
+  std::vector<Track>& tracks = impl_->tracks;
+  for (Track& t : tracks) {
+    const cv::Mat p = t.kalman.predict();
+    t.pred_x = p.at<double>(0);
+    t.pred_y = p.at<double>(1);
+    t.pred_box = t.box;
+    t.pred_box.x += static_cast<int>(std::lround(t.pred_x - t.cx));
+    t.pred_box.y += static_cast<int>(std::lround(t.pred_y - t.cy));
+  }
+  // Candidate pairs within the gate, cheapest first; ties by track then component index.
+  std::vector<std::tuple<double, int, int>> pairs;  // (cost, track, component)
+  for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
+    const Track& t = tracks[ti];
+    for (int ci = 0; ci < static_cast<int>(components.size()); ++ci) {
+      const ForegroundComponent& c = components[ci];
+      const double height = std::max(t.box.height, c.box.height);
+      const double distance = std::hypot(c.centroid_x - t.pred_x, c.centroid_y - t.pred_y);
+      if (distance > o.max_jump_fraction * height) continue;
+      pairs.emplace_back(distance / height - Iou(t.pred_box, c.box), ti, ci);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<int> track_of(components.size(), -1);
+  std::vector<int> component_of(tracks.size(), -1);
+  for (const auto& [cost, ti, ci] : pairs) {
+    if (track_of[ci] >= 0 || component_of[ti] >= 0) continue;
+    track_of[ci] = ti;
+    component_of[ti] = ci;
+  }
+  std::vector<std::vector<int>> parts(tracks.size());
+  for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
+    if (component_of[ti] >= 0) parts[ti].push_back(component_of[ti]);
+  }
+  // Fragments: a left-over component mostly inside a matched track's (grown) predicted box.
+  for (int ci = 0; ci < static_cast<int>(components.size()); ++ci) {
+    if (track_of[ci] >= 0) continue;
+    for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
+      if (component_of[ti] < 0) continue;
+      BoundingBox grown = tracks[ti].pred_box;
+      const int margin = static_cast<int>(std::lround(kFragmentMargin * grown.height));
+      grown = BoundingBox{
+          grown.x - margin, grown.y - margin, grown.width + 2 * margin, grown.height + 2 * margin};
+      if (InsideFraction(components[ci].box, grown) >= kFragmentInside) {
+        track_of[ci] = ti;
+        parts[ti].push_back(ci);
+        break;
+      }
+    }
+  }
+  std::vector<TrackObservation> seen;
+  for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
+    Track& t = tracks[ti];
+    if (parts[ti].empty()) {
+      ++t.missed;
+      continue;
+    }
+    TrackObservation obs;
+    obs.track_id = t.id;
+    obs.components = parts[ti];
+    obs.box = components[parts[ti][0]].box;
+    double sx = 0.0, sy = 0.0;
+    for (int ci : parts[ti]) {
+      const ForegroundComponent& c = components[ci];
+      obs.box = Union(obs.box, c.box);
+      obs.area_px += c.area_px;
+      sx += c.centroid_x * c.area_px;
+      sy += c.centroid_y * c.area_px;
+    }
+    obs.centroid_x = obs.area_px > 0 ? sx / obs.area_px : components[parts[ti][0]].centroid_x;
+    obs.centroid_y = obs.area_px > 0 ? sy / obs.area_px : components[parts[ti][0]].centroid_y;
+    t.kalman.correct((cv::Mat_<double>(2, 1) << obs.centroid_x, obs.centroid_y));
+    t.box = obs.box;
+    t.cx = obs.centroid_x;
+    t.cy = obs.centroid_y;
+    t.missed = 0;
+    if (std::hypot(t.cx - t.anchor_x, t.cy - t.anchor_y) <=
+        o.static_motion_fraction * t.box.height) {
+      ++t.still_frames;
+    } else {
+      t.anchor_x = t.cx;
+      t.anchor_y = t.cy;
+      t.still_frames = 0;
+    }
+    obs.still = o.ghost_frames > 0 && t.still_frames >= o.ghost_frames;
+    seen.push_back(std::move(obs));
+  }
+  tracks.erase(std::remove_if(tracks.begin(),
+                              tracks.end(),
+                              [&](const Track& t) { return t.missed > o.max_missed_frames; }),
+               tracks.end());
+  // New tracks, largest component first (FindComponents order).
+  for (int ci = 0; ci < static_cast<int>(components.size()); ++ci) {
+    if (track_of[ci] >= 0) continue;
+    const ForegroundComponent& c = components[ci];
+    Track t;
+    t.id = impl_->next_id++;
+    t.kalman = MakeKalman(c.centroid_x, c.centroid_y);
+    t.box = c.box;
+    t.cx = t.anchor_x = c.centroid_x;
+    t.cy = t.anchor_y = c.centroid_y;
+    tracks.push_back(std::move(t));
+    TrackObservation obs;
+    obs.track_id = tracks.back().id;
+    obs.components = {ci};
+    obs.box = c.box;
+    obs.area_px = c.area_px;
+    obs.centroid_x = c.centroid_x;
+    obs.centroid_y = c.centroid_y;
+    seen.push_back(std::move(obs));
+  }
+  std::sort(seen.begin(), seen.end(), [](const TrackObservation& a, const TrackObservation& b) {
+    return a.track_id < b.track_id;
+  });
+  return seen;
+}
+
+}  // namespace silmocap
