@@ -5,6 +5,7 @@ silmocap_add_library(silmocap_experiments
     build_info.cc
     config.cc
     gate.cc
+    performer_audit.cc
     report.cc
     run_experiment.cc
     solver_keys.cc
@@ -30,6 +31,11 @@ silmocap_add_library(silmocap_commands
 add_executable(silmocap main.cc)
 target_link_libraries(silmocap PRIVATE silmocap_commands CLI11::CLI11 silmocap_warnings)
 set_target_properties(silmocap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Whom `silmocap solve` followed on a real video, against a median background (scripts/bench_tracking).
+add_executable(performer_audit performer_audit_main.cc)
+target_link_libraries(performer_audit PRIVATE silmocap_experiments silmocap_warnings)
+set_target_properties(performer_audit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 silmocap_add_test(silmocap_experiments_test
   SRCS config_test.cc solver_keys_test.cc

@@ -10,7 +10,8 @@ namespace silmocap {
 namespace {
 
 // A left-over component is a fragment of a track when at least this fraction of its box lies
-// inside the track's predicted box (grown by kFragmentMargin of its height on every side).
+// inside the box of the track's main component (grown by kFragmentMargin of its height on every
+// side).
 constexpr double kFragmentInside = 0.6;
 constexpr double kFragmentMargin = 0.15;
 
@@ -147,12 +148,16 @@ std::vector<TrackObservation> BlobTracker::Update(
   for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
     if (component_of[ti] >= 0) parts[ti].push_back(component_of[ti]);
   }
-  // Fragments: a left-over component mostly inside a matched track's (grown) predicted box.
+  // Fragments: a smaller left-over component mostly inside the (grown) box of the component a
+  // track was matched to. Anchored on this frame's main component, not on the track's box,
+  // so that a track cannot grow by collecting fragments frame after frame.
   for (int ci = 0; ci < static_cast<int>(components.size()); ++ci) {
     if (track_of[ci] >= 0) continue;
     for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
       if (component_of[ti] < 0) continue;
-      BoundingBox grown = tracks[ti].pred_box;
+      const ForegroundComponent& main = components[component_of[ti]];
+      if (components[ci].area_px >= main.area_px) continue;
+      BoundingBox grown = main.box;
       const int margin = static_cast<int>(std::lround(kFragmentMargin * grown.height));
       grown = BoundingBox{
           grown.x - margin, grown.y - margin, grown.width + 2 * margin, grown.height + 2 * margin};
