@@ -31,13 +31,16 @@ silmocap_add_test(silmocap_solver_test
   SRCS
     angle_search_test.cc
     background_test.cc
+    blob_tracker_test.cc
     contour_analysis_test.cc
     fit2d_test.cc
     frame_source_test.cc
     interpolation_test.cc
     keyframes_test.cc
     lift3d_test.cc
+    performer_test.cc
     silhouette_test.cc
+    tracked_solve_test.cc
     similarity_test.cc
   DEPS silmocap_solver ${OpenCV_LIBS} nlohmann_json::nlohmann_json
 )

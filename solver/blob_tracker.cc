@@ -10,10 +10,12 @@ namespace silmocap {
 namespace {
 
 // A left-over component is a fragment of a track when at least this fraction of its box lies
-// inside the box of the track's main component (grown by kFragmentMargin of its height on every
-// side).
+// inside the track's predicted box (grown by kFragmentMargin of its height on every side).
 constexpr double kFragmentInside = 0.6;
-constexpr double kFragmentMargin = 0.15;
+constexpr double kFragmentMargin = 0.1;
+// A track's observation (main component and fragments) spans at most this factor of the main
+// component's box height and width.
+constexpr double kMaxFragmentGrowth = 1.5;
 
 double Iou(const BoundingBox& a, const BoundingBox& b) {
   const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
@@ -148,24 +150,31 @@ std::vector<TrackObservation> BlobTracker::Update(
   for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
     if (component_of[ti] >= 0) parts[ti].push_back(component_of[ti]);
   }
-  // Fragments: a smaller left-over component mostly inside the (grown) box of the component a
-  // track was matched to. Anchored on this frame's main component, not on the track's box,
-  // so that a track cannot grow by collecting fragments frame after frame.
+  // Fragments: a smaller left-over component mostly inside the track's predicted box (grown),
+  // as long as the union stays within kMaxFragmentGrowth of the frame's main component: a head
+  // cut off above the body adds a fifth of its height, while a cap relative to the track's own
+  // (union) box would let it grow by collecting fragments frame after frame.
   for (int ci = 0; ci < static_cast<int>(components.size()); ++ci) {
     if (track_of[ci] >= 0) continue;
+    const ForegroundComponent& c = components[ci];
     for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
       if (component_of[ti] < 0) continue;
       const ForegroundComponent& main = components[component_of[ti]];
-      if (components[ci].area_px >= main.area_px) continue;
-      BoundingBox grown = main.box;
+      if (c.area_px >= main.area_px) continue;
+      BoundingBox grown = tracks[ti].pred_box;
       const int margin = static_cast<int>(std::lround(kFragmentMargin * grown.height));
       grown = BoundingBox{
           grown.x - margin, grown.y - margin, grown.width + 2 * margin, grown.height + 2 * margin};
-      if (InsideFraction(components[ci].box, grown) >= kFragmentInside) {
-        track_of[ci] = ti;
-        parts[ti].push_back(ci);
-        break;
+      if (InsideFraction(c.box, grown) < kFragmentInside) continue;
+      BoundingBox joined = c.box;
+      for (int pi : parts[ti]) joined = Union(joined, components[pi].box);
+      if (joined.height > kMaxFragmentGrowth * main.box.height ||
+          joined.width > kMaxFragmentGrowth * main.box.width) {
+        continue;
       }
+      track_of[ci] = ti;
+      parts[ti].push_back(ci);
+      break;
     }
   }
   std::vector<TrackObservation> seen;

@@ -4,11 +4,12 @@
 // Each frame, a track's centroid is predicted with a constant-velocity Kalman filter
 // (cv::KalmanFilter) and its box moved with it; components are assigned one-to-one to tracks
 // greedily, cheapest first, by cost = centroid distance / track height - box IoU, within a gate
-// of max_jump_fraction x height. Smaller left-over components that lie mostly inside the box of
-// a track's assigned component are its fragments (a person split by a background of similar
-// colour) and join its observation. Other left-over components start new tracks. A track unseen for
-// more than max_missed_frames frames ends; two people merging into one blob leave one of the two
-// tracks coasting on its prediction until they separate.
+// of max_jump_fraction x height. Smaller left-over components that lie mostly inside a matched
+// track's predicted box are its fragments (a person split by a background of similar colour)
+// and join its observation, up to 1.5 x the size of the component it was matched to. Other
+// left-over components start new tracks. A track unseen for more than max_missed_frames frames
+// ends; two people merging into one blob leave one of the two tracks coasting on its prediction
+// until they separate.
 //
 // A track whose centroid stays within static_motion_fraction x height of where it was for
 // ghost_frames frames is marked static: the caller absorbs its region into the background

@@ -33,12 +33,15 @@ ImageGray8 ComponentSet::Mask(const std::vector<int>& indices) const {
 }
 
 int ComponentSet::ComponentAt(int x, int y) const {
+  int in_box = -1;
   for (int i = 0; i < static_cast<int>(components_.size()); ++i) {
     const BoundingBox& b = components_[i].box;
     if (x < b.x || y < b.y || x >= b.x + b.width || y >= b.y + b.height) continue;
     if (cv::pointPolygonTest(impl_->contours[i], cv::Point2f(x, y), false) >= 0) return i;
+    // A click between a person's legs or in a notch of the outline still means that person.
+    if (in_box < 0) in_box = i;
   }
-  return -1;
+  return in_box;
 }
 
 StatusOr<ComponentSet> FindComponents(const ImageGray8& foreground,

@@ -33,7 +33,8 @@ class ComponentSet {
   // with their holes filled when SilhouetteOptions::fill_holes. Out-of-range indices are a
   // programmer error.
   ImageGray8 Mask(const std::vector<int>& indices) const;
-  // The component whose filled outline contains pixel (x, y), or -1.
+  // The component whose filled outline contains pixel (x, y); else the largest whose box
+  // contains it; else -1.
   int ComponentAt(int x, int y) const;
 
  private:
