@@ -43,5 +43,5 @@ silmocap_add_test(silmocap_experiments_test
 )
 silmocap_add_benchmark(pipeline_bench
   SRCS pipeline_bench.cc
-  DEPS silmocap_synth silmocap_solver TBB::tbb
+  DEPS silmocap_synth silmocap_solver TBB::tbb ${OpenCV_LIBS}
 )

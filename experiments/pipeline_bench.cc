@@ -11,11 +11,15 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <tbb/parallel_pipeline.h>
 
 #include "core/image.h"
 #include "core/image_io.h"
 #include "solver/background.h"
+#include "solver/blob_tracker.h"
+#include "solver/components.h"
 #include "solver/fit2d.h"
 #include "solver/frame_source.h"
 #include "solver/silhouette.h"
@@ -115,6 +119,130 @@ void BM_FullPipeline(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(processed), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FullPipeline)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// BM_FullPipelineTracked (issue 13): as BM_FullPipeline, with the solve command's tracking in
+// the serial stage: every foreground component, the tracker, and the followed track's mask
+// (the track seen first, as a single-person `--performer auto` follows it).
+void BM_FullPipelineTracked(benchmark::State& state) {
+  const std::vector<ImageRgb8>* frames = Frames();
+  if (frames == nullptr || frames->empty()) {
+    state.SkipWithError("could not render the benchmark clip");
+    return;
+  }
+  BackgroundOptions background;
+  SilhouetteOptions silhouette;
+  TrackerOptions tracking;
+  Fit2dOptions fit;
+  const size_t tokens = 2 * std::max(1u, std::thread::hardware_concurrency());
+  int64_t processed = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    StatusOr<std::unique_ptr<BackgroundModel>> model = BackgroundModel::Create(background);
+    if (!model.ok()) {
+      state.SkipWithError(model.status().message().c_str());
+      return;
+    }
+    const int warmup = std::min<int>(background.warmup_frames, frames->size());
+    for (int i = 0; i < warmup; ++i) (void)(*model)->Learn((*frames)[i]);
+    BlobTracker tracker(tracking);
+    int followed = 0;
+    state.ResumeTiming();
+    size_t next = 0;
+    int fitted = 0;
+    tbb::parallel_pipeline(
+        tokens,
+        tbb::make_filter<void, std::shared_ptr<ImageGray8>>(
+            tbb::filter_mode::serial_in_order,
+            [&](tbb::flow_control& fc) -> std::shared_ptr<ImageGray8> {
+              if (next >= frames->size()) {
+                fc.stop();
+                return nullptr;
+              }
+              StatusOr<ImageGray8> fg = (*model)->Apply((*frames)[next++], silhouette.threshold);
+              if (!fg.ok()) return nullptr;
+              StatusOr<ComponentSet> set = FindComponents(*fg, silhouette);
+              if (!set.ok()) return nullptr;
+              for (const TrackObservation& o : tracker.Update(set->components())) {
+                if (followed == 0) followed = o.track_id;
+                if (o.track_id == followed) {
+                  return std::make_shared<ImageGray8>(set->Mask(o.components));
+                }
+              }
+              return nullptr;
+            }) &
+            tbb::make_filter<std::shared_ptr<ImageGray8>, int>(
+                tbb::filter_mode::parallel,
+                [&](std::shared_ptr<ImageGray8> mask) {
+                  if (!mask) return 0;
+                  StatusOr<Pose2d> pose = FitPose2d(*mask, fit);
+                  benchmark::DoNotOptimize(pose);
+                  return pose.ok() ? 1 : 0;
+                }) &
+            tbb::make_filter<int, void>(tbb::filter_mode::serial_out_of_order,
+                                        [&](int ok) { fitted += ok; }));
+    benchmark::DoNotOptimize(fitted);
+    processed += static_cast<int64_t>(frames->size());
+  }
+  state.SetItemsProcessed(processed);
+  state.counters["frames_per_second"] =
+      benchmark::Counter(static_cast<double>(processed), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FullPipelineTracked)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// BM_TrackingPass/640/480 (issue 13): the solve command's first pass (background, every
+// component, tracker; no fit) on real footage with many people: data/video/vtest_100_half.avi
+// scaled to 640x480.
+void BM_TrackingPass(benchmark::State& state) {
+  static const std::vector<ImageRgb8> frames = [] {
+    std::vector<ImageRgb8> out;
+    auto source =
+        FrameSource::Open(std::string(SILMOCAP_SOURCE_DIR) + "/data/video/vtest_100_half.avi");
+    if (!source.ok()) return out;
+    ImageRgb8 frame;
+    while (true) {
+      StatusOr<bool> more = (*source)->Next(&frame);
+      if (!more.ok() || !*more) break;
+      ImageRgb8 big(640, 480);
+      cv::resize(cv::Mat(frame.height, frame.width, CV_8UC3, frame.pixels.data()),
+                 cv::Mat(480, 640, CV_8UC3, big.pixels.data()),
+                 cv::Size(640, 480),
+                 0,
+                 0,
+                 cv::INTER_LINEAR);
+      out.push_back(std::move(big));
+    }
+    return out;
+  }();
+  if (frames.empty()) {
+    state.SkipWithError("could not read data/video/vtest_100_half.avi");
+    return;
+  }
+  BackgroundOptions background;
+  SilhouetteOptions silhouette;
+  TrackerOptions tracking;
+  int64_t processed = 0, observations = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto model = BackgroundModel::Create(background);
+    for (int i = 0; i < background.warmup_frames; ++i) {
+      (void)(*model)->Learn(frames[i * frames.size() / background.warmup_frames]);
+    }
+    BlobTracker tracker(tracking);
+    state.ResumeTiming();
+    for (const ImageRgb8& frame : frames) {
+      StatusOr<ImageGray8> fg = (*model)->Apply(frame, silhouette.threshold);
+      StatusOr<ComponentSet> set = FindComponents(*fg, silhouette);
+      observations += static_cast<int64_t>(tracker.Update(set->components()).size());
+    }
+    processed += static_cast<int64_t>(frames.size());
+  }
+  state.SetItemsProcessed(processed);
+  state.counters["frames_per_second"] =
+      benchmark::Counter(static_cast<double>(processed), benchmark::Counter::kIsRate);
+  state.counters["tracks_per_frame"] =
+      static_cast<double>(observations) / static_cast<double>(std::max<int64_t>(1, processed));
+}
+BENCHMARK(BM_TrackingPass)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace
 }  // namespace silmocap
