@@ -18,6 +18,7 @@
 #include "solver/frame_source.h"
 #include "solver/lift3d.h"
 #include "solver/solve_pipeline.h"
+#include "solver/tracked_solve.h"
 #include "synth/render_sequence.h"
 
 namespace silmocap {
@@ -181,6 +182,37 @@ TEST_F(SolveEndToEnd, UnoccludedFramesHaveMedian2dJointErrorBelowFivePercentOfHe
   EXPECT_TRUE(fs::exists(out / "motion.bvh"));
   EXPECT_TRUE(fs::exists(out / "contact_sheet.png"));
   EXPECT_TRUE(fs::exists(out / "overlays" / "000039.png"));
+}
+
+// The solve command's tracked 2D pass (solver/tracked_solve.h) on a one-person render follows
+// the walker on the frames the single-component pass fits, with the same silhouettes and fits.
+TEST_F(SolveEndToEnd, TrackedPassFitsTheRenderedWalkerLikeTheSingleComponentPass) {
+  ASSERT_TRUE(render_status_.ok()) << render_status_.message();
+  SolverOptions options;
+  options.background.warmup_frames = 40;
+  auto source = FrameSource::Open((kTmp / "render" / "frames").string());
+  ASSERT_TRUE(source.ok()) << source.status().message();
+  const StatusOr<std::vector<Frame2d>> single = Solve2dSequence(**source, options);
+  ASSERT_TRUE(single.ok()) << single.status().message();
+  const StatusOr<TrackedSolve2d> tracked = SolveTracked2d(**source, options);
+  ASSERT_TRUE(tracked.ok()) << tracked.status().message();
+  ASSERT_EQ(tracked->performers.size(), 1u);
+  EXPECT_EQ(tracked->switches, 0);
+  const std::vector<Frame2d>& frames = tracked->performers[0].frames;
+  ASSERT_EQ(frames.size(), single->size());
+  int both = 0, single_ok = 0;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const Frame2d& a = (*single)[i];
+    const Frame2d& b = frames[i];
+    single_ok += a.status == "ok" ? 1 : 0;
+    if (a.status != "ok" || b.status != "ok") continue;
+    ++both;
+    EXPECT_EQ(a.box.x, b.box.x) << i;
+    EXPECT_EQ(a.box.height, b.box.height) << i;
+    EXPECT_EQ(a.silhouette_area_px, b.silhouette_area_px) << i;
+    EXPECT_DOUBLE_EQ(a.pose.score, b.pose.score) << i;
+  }
+  EXPECT_GE(both, single_ok - 1);
 }
 
 TEST_F(SolveEndToEnd, CliWritesOutputsAndResolvedOptions) {
