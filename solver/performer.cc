@@ -186,9 +186,13 @@ StatusOr<std::vector<FollowedSegment>> ChoosePerformer(const PerformerOptions& o
       SILMOCAP_RETURN_IF_ERROR(follow(pixel_track));
       return out;
     case PerformerMode::kAuto: {
+      // The strictest tier that has a candidate: upright and moving, moving, any.
       std::vector<const TrackSummary*> candidates;
-      for (const TrackSummary& t : tracks) {
-        if (t.frames >= options.min_track_frames && t.upright && t.moving && !t.ghost) {
+      for (int tier = 0; tier < 3 && candidates.empty(); ++tier) {
+        for (const TrackSummary& t : tracks) {
+          if (t.frames < options.min_track_frames || t.ghost) continue;
+          if (tier == 0 && !(t.upright && t.moving)) continue;
+          if (tier == 1 && !t.moving) continue;
           candidates.push_back(&t);
         }
       }

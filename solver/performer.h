@@ -3,7 +3,10 @@
 // whole video are summarised, then one of:
 //   auto   the longest-lived upright moving track; the frames before it starts and after it
 //          ends are filled the same way with tracks that lie entirely inside them, so the
-//          followed person changes only where a track ends (and the next starts);
+//          followed person changes only where a track ends (and the next starts). When no
+//          long track is upright and moving (one performer who dances with the arms out, or
+//          stands), the moving long tracks are the candidates, and failing those every long
+//          track;
 //   ID     track ID;
 //   X,Y    the track under pixel (X, Y) on the first frame where one is there;
 //   all    every track that lives at least min_track_frames frames, each solved on its own
@@ -32,8 +35,9 @@ struct PerformerOptions {
   // frames.
   int min_track_frames = 20;
   // Upright: median box height / width of at least this, [0, 100]. A walking person's box is
-  // 2-3 times as tall as wide; a car, a shadow or a group blob is not.
-  double min_upright_ratio = 1.3;
+  // 1.8-3 times as tall as wide (legs apart in profile at the low end); two people walking side
+  // by side in one blob, a car or a shadow is under 1.5.
+  double min_upright_ratio = 1.6;
   // Moving: the centroid gets at least this many (median) box heights away from where the
   // track began, [0, 100]. Ghosts and swaying bushes stay within a fraction of their height.
   double min_travel_heights = 0.5;
