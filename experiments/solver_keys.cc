@@ -191,6 +191,7 @@ const std::vector<Key>& Keys() {
         DoubleKey("performer.min_upright_ratio", SILMOCAP_FIELD(performer.min_upright_ratio)));
     k.push_back(
         DoubleKey("performer.min_travel_heights", SILMOCAP_FIELD(performer.min_travel_heights)));
+    k.push_back(BoolKey("performer.skip_merged", SILMOCAP_FIELD(performer.skip_merged)));
     return k;
   }();
   return keys;

@@ -214,6 +214,19 @@ std::vector<TrackObservation> BlobTracker::Update(
     obs.still = o.ghost_frames > 0 && t.still_frames >= o.ghost_frames;
     seen.push_back(std::move(obs));
   }
+  // Merged blobs: an unmatched track seen on the previous frame (missed is 1 now; an older
+  // prediction is a guess) predicted inside an observation's main component.
+  for (TrackObservation& obs : seen) {
+    const BoundingBox& main = components[obs.components[0]].box;
+    for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
+      const Track& u = tracks[ti];
+      if (!parts[ti].empty() || u.missed != 1) continue;
+      if (u.pred_x >= main.x && u.pred_x < main.x + main.width && u.pred_y >= main.y &&
+          u.pred_y < main.y + main.height) {
+        obs.merged = true;
+      }
+    }
+  }
   tracks.erase(std::remove_if(tracks.begin(),
                               tracks.end(),
                               [&](const Track& t) { return t.missed > o.max_missed_frames; }),

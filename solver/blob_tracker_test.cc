@@ -60,7 +60,7 @@ TEST(BlobTracker, KeepsIdsWhenTwoWalkersCross) {
   // Two 10x40 "walkers" walking towards each other at 4 px/frame; they merge into one blob
   // for a few frames, then part. Each keeps its id (the Kalman prediction carries it through).
   BlobTracker tracker(TrackerOptions{});
-  int left_id = 0, right_id = 0;
+  int left_id = 0, right_id = 0, merged_frames = 0;
   for (int t = 0; t < 40; ++t) {
     const int a = 20 + 4 * t, b = 170 - 4 * t;
     const auto seen = Step(tracker, {{a, 30, 10, 40}, {b, 30, 10, 40}});
@@ -69,7 +69,13 @@ TEST(BlobTracker, KeepsIdsWhenTwoWalkersCross) {
       left_id = seen[0].box.x < seen[1].box.x ? seen[0].track_id : seen[1].track_id;
       right_id = seen[0].box.x < seen[1].box.x ? seen[1].track_id : seen[0].track_id;
     }
+    if (std::abs(a - b) < 10) {  // one blob: it is flagged as two people
+      ASSERT_EQ(seen.size(), 1u) << t;
+      EXPECT_TRUE(seen[0].merged) << t;
+      ++merged_frames;
+    }
     if (std::abs(a - b) < 30) continue;  // merged or touching
+    for (const TrackObservation& o : seen) EXPECT_FALSE(o.merged) << t;
     ASSERT_EQ(seen.size(), 2u) << t;
     for (const TrackObservation& o : seen) {
       const bool at_left_walker = std::abs(o.box.x - a) < 3;
@@ -77,6 +83,7 @@ TEST(BlobTracker, KeepsIdsWhenTwoWalkersCross) {
     }
   }
   EXPECT_NE(left_id, right_id);
+  EXPECT_GE(merged_frames, 2);
 }
 
 TEST(BlobTracker, FragmentsOfOnePersonJoinItsTrack) {

@@ -41,6 +41,10 @@ struct PerformerOptions {
   // Moving: the centroid gets at least this many (median) box heights away from where the
   // track began, [0, 100]. Ghosts and swaying bushes stay within a fraction of their height.
   double min_travel_heights = 0.5;
+  // Frames where the followed track has merged with another person's blob
+  // (TrackObservation::merged) are not fitted: the silhouette holds two people, and a 2D fit
+  // to it is neither's pose. They get status no_performer, so the lift interpolates them.
+  bool skip_merged = true;
   // Validates every field; messages read "performer.<field> = <value>: <constraint>".
   Status Validate() const;
 };

@@ -126,8 +126,9 @@ StatusOr<TrackedSolve2d> SolveTracked2d(FrameSource& source,
       Frame2d result;
       result.frame = index;
       const TrackObservation* o = id > 0 ? fe->Find(id) : nullptr;
-      if (o == nullptr) {
+      if (o == nullptr || (o->merged && options.performer.skip_merged)) {
         result.status = "no_performer";
+        if (o != nullptr) ++performer.merged_frames;
       } else {
         result.track_id = id;
         result.box = o->box;
@@ -161,9 +162,11 @@ Status WriteTracksJsonl(const TrackedSolve2d& solve, const std::string& path) {
     line["followed"] = followed[f] > 0 ? nlohmann::ordered_json(followed[f]) : nullptr;
     nlohmann::ordered_json tracks = nlohmann::ordered_json::array();
     for (const TrackObservation& o : solve.track_frames[f].observations) {
-      tracks.push_back({{"id", o.track_id},
-                        {"box", {o.box.x, o.box.y, o.box.width, o.box.height}},
-                        {"area_px", o.area_px}});
+      nlohmann::ordered_json t = {{"id", o.track_id},
+                                  {"box", {o.box.x, o.box.y, o.box.width, o.box.height}},
+                                  {"area_px", o.area_px}};
+      if (o.merged) t["merged"] = true;
+      tracks.push_back(t);
     }
     line["tracks"] = tracks;
     SILMOCAP_RETURN_IF_ERROR(out->WriteLine(line.dump()));
@@ -187,6 +190,7 @@ std::string TrackingReportJson(const TrackedSolve2d& solve, const PerformerOptio
     if (p.track_id > 0) entry["track"] = p.track_id;
     entry["followed"] = segments;
     entry["frames_with_pose"] = posed;
+    entry["merged_frames_skipped"] = p.merged_frames;
     performers.push_back(entry);
   }
   j["performers"] = performers;

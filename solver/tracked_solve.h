@@ -28,6 +28,8 @@ struct PerformerTrack2d {
   // status "no_performer".
   std::vector<Frame2d> frames;
   std::vector<FollowedSegment> segments;  // what was followed, by frame
+  // Frames not fitted because the followed track had merged with another (skip_merged).
+  int merged_frames = 0;
 };
 
 struct TrackedSolve2d {
@@ -48,7 +50,8 @@ StatusOr<TrackedSolve2d> SolveTracked2d(FrameSource& source,
                                         const UserInputs* inputs = nullptr);
 
 // DIR/tracks.jsonl: one line per input frame, {"frame", "followed" (track id or null),
-// "tracks": [{"id", "box": [x, y, w, h], "area_px"}]}. Written atomically.
+// "tracks": [{"id", "box": [x, y, w, h], "area_px", "merged" (only when true)}]}. Written
+// atomically.
 Status WriteTracksJsonl(const TrackedSolve2d& solve, const std::string& path);
 
 // The "tracking" object of solve.json (JSON text): the performer spec, the followed segments
