@@ -72,6 +72,141 @@ cv::KalmanFilter MakeKalman(double x, double y) {
   return k;
 }
 
+// This frame's prediction: the Kalman centroid, and the last box moved with it.
+void Predict(Track* t) {
+  const cv::Mat p = t->kalman.predict();
+  t->pred_x = p.at<double>(0);
+  t->pred_y = p.at<double>(1);
+  t->pred_box = t->box;
+  t->pred_box.x += static_cast<int>(std::lround(t->pred_x - t->cx));
+  t->pred_box.y += static_cast<int>(std::lround(t->pred_y - t->cy));
+}
+
+struct Assignment {
+  std::vector<int> track_of;            // per component: its track, or -1
+  std::vector<std::vector<int>> parts;  // per track: its components, main first
+};
+
+// Greedy one-to-one: pairs within the gate, cheapest first (cost = distance / height - IoU);
+// ties by track, then component index, so the result is deterministic.
+Assignment AssignOneToOne(const std::vector<Track>& tracks,
+                          const std::vector<ForegroundComponent>& components,
+                          double max_jump_fraction) {
+  std::vector<std::tuple<double, int, int>> pairs;  // (cost, track, component)
+  for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
+    const Track& t = tracks[ti];
+    for (int ci = 0; ci < static_cast<int>(components.size()); ++ci) {
+      const ForegroundComponent& c = components[ci];
+      const double height = std::max(t.box.height, c.box.height);
+      const double distance = std::hypot(c.centroid_x - t.pred_x, c.centroid_y - t.pred_y);
+      if (distance > max_jump_fraction * height) continue;
+      pairs.emplace_back(distance / height - Iou(t.pred_box, c.box), ti, ci);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  Assignment a;
+  a.track_of.assign(components.size(), -1);
+  a.parts.resize(tracks.size());
+  for (const auto& [cost, ti, ci] : pairs) {
+    if (a.track_of[ci] >= 0 || !a.parts[ti].empty()) continue;
+    a.track_of[ci] = ti;
+    a.parts[ti].push_back(ci);
+  }
+  return a;
+}
+
+// Fragments: a smaller left-over component mostly inside a matched track's predicted box
+// (grown), as long as the union stays within kMaxFragmentGrowth of the frame's main component:
+// a head cut off above the body adds a fifth of its height, while a cap relative to the track's
+// own (union) box would let it grow by collecting fragments frame after frame.
+void JoinFragments(const std::vector<Track>& tracks,
+                   const std::vector<ForegroundComponent>& components,
+                   Assignment* a) {
+  for (int ci = 0; ci < static_cast<int>(components.size()); ++ci) {
+    if (a->track_of[ci] >= 0) continue;
+    const ForegroundComponent& c = components[ci];
+    for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
+      if (a->parts[ti].empty()) continue;
+      const ForegroundComponent& main = components[a->parts[ti][0]];
+      if (c.area_px >= main.area_px) continue;
+      BoundingBox grown = tracks[ti].pred_box;
+      const int margin = static_cast<int>(std::lround(kFragmentMargin * grown.height));
+      grown = BoundingBox{
+          grown.x - margin, grown.y - margin, grown.width + 2 * margin, grown.height + 2 * margin};
+      if (InsideFraction(c.box, grown) < kFragmentInside) continue;
+      BoundingBox joined = c.box;
+      for (int pi : a->parts[ti]) joined = Union(joined, components[pi].box);
+      if (joined.height > kMaxFragmentGrowth * main.box.height ||
+          joined.width > kMaxFragmentGrowth * main.box.width) {
+        continue;
+      }
+      a->track_of[ci] = ti;
+      a->parts[ti].push_back(ci);
+      break;
+    }
+  }
+}
+
+// The observation of `t` made of `parts`, and, for an `existing` track, its update: Kalman
+// correction, last box, and the still period for ghosts.
+TrackObservation Observe(const std::vector<ForegroundComponent>& components,
+                         const std::vector<int>& parts,
+                         const TrackerOptions& o,
+                         bool existing,
+                         Track* t) {
+  TrackObservation obs;
+  obs.track_id = t->id;
+  obs.components = parts;
+  obs.box = components[parts[0]].box;
+  double sx = 0.0, sy = 0.0;
+  for (int ci : parts) {
+    const ForegroundComponent& c = components[ci];
+    obs.box = Union(obs.box, c.box);
+    obs.area_px += c.area_px;
+    sx += c.centroid_x * c.area_px;
+    sy += c.centroid_y * c.area_px;
+  }
+  obs.centroid_x = obs.area_px > 0 ? sx / obs.area_px : components[parts[0]].centroid_x;
+  obs.centroid_y = obs.area_px > 0 ? sy / obs.area_px : components[parts[0]].centroid_y;
+  // A new track's filter starts at this measurement (MakeKalman) and has no prediction to
+  // correct yet.
+  if (!existing) return obs;
+  t->kalman.correct((cv::Mat_<double>(2, 1) << obs.centroid_x, obs.centroid_y));
+  t->box = obs.box;
+  t->cx = obs.centroid_x;
+  t->cy = obs.centroid_y;
+  t->missed = 0;
+  if (std::hypot(t->cx - t->anchor_x, t->cy - t->anchor_y) <=
+      o.static_motion_fraction * t->box.height) {
+    ++t->still_frames;
+  } else {
+    t->anchor_x = t->cx;
+    t->anchor_y = t->cy;
+    t->still_frames = 0;
+  }
+  obs.still = o.ghost_frames > 0 && t->still_frames >= o.ghost_frames;
+  return obs;
+}
+
+// Merged blobs: an unmatched track seen on the previous frame (missed is 1 now; an older
+// prediction is a guess) predicted inside an observation's main component.
+void FlagMerged(const std::vector<Track>& tracks,
+                const std::vector<ForegroundComponent>& components,
+                const Assignment& a,
+                std::vector<TrackObservation>* seen) {
+  for (TrackObservation& obs : *seen) {
+    const BoundingBox& main = components[obs.components[0]].box;
+    for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
+      const Track& u = tracks[ti];
+      if (!a.parts[ti].empty() || u.missed != 1) continue;
+      if (u.pred_x >= main.x && u.pred_x < main.x + main.width && u.pred_y >= main.y &&
+          u.pred_y < main.y + main.height) {
+        obs.merged = true;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Status TrackerOptions::Validate() const {
@@ -118,141 +253,37 @@ std::vector<TrackObservation> BlobTracker::Update(
     const std::vector<ForegroundComponent>& components) {
   const TrackerOptions& o = impl_->options;
   std::vector<Track>& tracks = impl_->tracks;
-  for (Track& t : tracks) {
-    const cv::Mat p = t.kalman.predict();
-    t.pred_x = p.at<double>(0);
-    t.pred_y = p.at<double>(1);
-    t.pred_box = t.box;
-    t.pred_box.x += static_cast<int>(std::lround(t.pred_x - t.cx));
-    t.pred_box.y += static_cast<int>(std::lround(t.pred_y - t.cy));
-  }
-  // Candidate pairs within the gate, cheapest first; ties by track then component index.
-  std::vector<std::tuple<double, int, int>> pairs;  // (cost, track, component)
-  for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
-    const Track& t = tracks[ti];
-    for (int ci = 0; ci < static_cast<int>(components.size()); ++ci) {
-      const ForegroundComponent& c = components[ci];
-      const double height = std::max(t.box.height, c.box.height);
-      const double distance = std::hypot(c.centroid_x - t.pred_x, c.centroid_y - t.pred_y);
-      if (distance > o.max_jump_fraction * height) continue;
-      pairs.emplace_back(distance / height - Iou(t.pred_box, c.box), ti, ci);
-    }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  std::vector<int> track_of(components.size(), -1);
-  std::vector<int> component_of(tracks.size(), -1);
-  for (const auto& [cost, ti, ci] : pairs) {
-    if (track_of[ci] >= 0 || component_of[ti] >= 0) continue;
-    track_of[ci] = ti;
-    component_of[ti] = ci;
-  }
-  std::vector<std::vector<int>> parts(tracks.size());
-  for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
-    if (component_of[ti] >= 0) parts[ti].push_back(component_of[ti]);
-  }
-  // Fragments: a smaller left-over component mostly inside the track's predicted box (grown),
-  // as long as the union stays within kMaxFragmentGrowth of the frame's main component: a head
-  // cut off above the body adds a fifth of its height, while a cap relative to the track's own
-  // (union) box would let it grow by collecting fragments frame after frame.
-  for (int ci = 0; ci < static_cast<int>(components.size()); ++ci) {
-    if (track_of[ci] >= 0) continue;
-    const ForegroundComponent& c = components[ci];
-    for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
-      if (component_of[ti] < 0) continue;
-      const ForegroundComponent& main = components[component_of[ti]];
-      if (c.area_px >= main.area_px) continue;
-      BoundingBox grown = tracks[ti].pred_box;
-      const int margin = static_cast<int>(std::lround(kFragmentMargin * grown.height));
-      grown = BoundingBox{
-          grown.x - margin, grown.y - margin, grown.width + 2 * margin, grown.height + 2 * margin};
-      if (InsideFraction(c.box, grown) < kFragmentInside) continue;
-      BoundingBox joined = c.box;
-      for (int pi : parts[ti]) joined = Union(joined, components[pi].box);
-      if (joined.height > kMaxFragmentGrowth * main.box.height ||
-          joined.width > kMaxFragmentGrowth * main.box.width) {
-        continue;
-      }
-      track_of[ci] = ti;
-      parts[ti].push_back(ci);
-      break;
-    }
-  }
+  for (Track& t : tracks) Predict(&t);
+  Assignment a = AssignOneToOne(tracks, components, o.max_jump_fraction);
+  JoinFragments(tracks, components, &a);
   std::vector<TrackObservation> seen;
   for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
-    Track& t = tracks[ti];
-    if (parts[ti].empty()) {
-      ++t.missed;
+    if (a.parts[ti].empty()) {
+      ++tracks[ti].missed;
       continue;
     }
-    TrackObservation obs;
-    obs.track_id = t.id;
-    obs.components = parts[ti];
-    obs.box = components[parts[ti][0]].box;
-    double sx = 0.0, sy = 0.0;
-    for (int ci : parts[ti]) {
-      const ForegroundComponent& c = components[ci];
-      obs.box = Union(obs.box, c.box);
-      obs.area_px += c.area_px;
-      sx += c.centroid_x * c.area_px;
-      sy += c.centroid_y * c.area_px;
-    }
-    obs.centroid_x = obs.area_px > 0 ? sx / obs.area_px : components[parts[ti][0]].centroid_x;
-    obs.centroid_y = obs.area_px > 0 ? sy / obs.area_px : components[parts[ti][0]].centroid_y;
-    t.kalman.correct((cv::Mat_<double>(2, 1) << obs.centroid_x, obs.centroid_y));
-    t.box = obs.box;
-    t.cx = obs.centroid_x;
-    t.cy = obs.centroid_y;
-    t.missed = 0;
-    if (std::hypot(t.cx - t.anchor_x, t.cy - t.anchor_y) <=
-        o.static_motion_fraction * t.box.height) {
-      ++t.still_frames;
-    } else {
-      t.anchor_x = t.cx;
-      t.anchor_y = t.cy;
-      t.still_frames = 0;
-    }
-    obs.still = o.ghost_frames > 0 && t.still_frames >= o.ghost_frames;
-    seen.push_back(std::move(obs));
+    seen.push_back(Observe(components, a.parts[ti], o, /*existing=*/true, &tracks[ti]));
   }
-  // Merged blobs: an unmatched track seen on the previous frame (missed is 1 now; an older
-  // prediction is a guess) predicted inside an observation's main component.
-  for (TrackObservation& obs : seen) {
-    const BoundingBox& main = components[obs.components[0]].box;
-    for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
-      const Track& u = tracks[ti];
-      if (!parts[ti].empty() || u.missed != 1) continue;
-      if (u.pred_x >= main.x && u.pred_x < main.x + main.width && u.pred_y >= main.y &&
-          u.pred_y < main.y + main.height) {
-        obs.merged = true;
-      }
-    }
-  }
+  FlagMerged(tracks, components, a, &seen);
   tracks.erase(std::remove_if(tracks.begin(),
                               tracks.end(),
                               [&](const Track& t) { return t.missed > o.max_missed_frames; }),
                tracks.end());
   // New tracks, largest component first (FindComponents order).
   for (int ci = 0; ci < static_cast<int>(components.size()); ++ci) {
-    if (track_of[ci] >= 0) continue;
-    const ForegroundComponent& c = components[ci];
+    if (a.track_of[ci] >= 0) continue;
     Track t;
     t.id = impl_->next_id++;
+    const ForegroundComponent& c = components[ci];
     t.kalman = MakeKalman(c.centroid_x, c.centroid_y);
     t.box = c.box;
     t.cx = t.anchor_x = c.centroid_x;
     t.cy = t.anchor_y = c.centroid_y;
     tracks.push_back(std::move(t));
-    TrackObservation obs;
-    obs.track_id = tracks.back().id;
-    obs.components = {ci};
-    obs.box = c.box;
-    obs.area_px = c.area_px;
-    obs.centroid_x = c.centroid_x;
-    obs.centroid_y = c.centroid_y;
-    seen.push_back(std::move(obs));
+    seen.push_back(Observe(components, {ci}, o, /*existing=*/false, &tracks.back()));
   }
-  std::sort(seen.begin(), seen.end(), [](const TrackObservation& a, const TrackObservation& b) {
-    return a.track_id < b.track_id;
+  std::sort(seen.begin(), seen.end(), [](const TrackObservation& x, const TrackObservation& y) {
+    return x.track_id < y.track_id;
   });
   return seen;
 }

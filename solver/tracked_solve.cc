@@ -63,6 +63,88 @@ std::vector<int> FollowedPerFrame(const std::vector<FollowedSegment>& segments, 
   return followed;
 }
 
+// The performers to solve and, per performer, the track it fits on each frame (0 = none).
+Status ChoosePerformers(const SolverOptions& options,
+                        int pixel_track,
+                        int frames,
+                        TrackedSolve2d* out,
+                        std::vector<std::vector<int>>* followed) {
+  if (options.performer.mode == PerformerMode::kAll) {
+    for (int id : AllPerformerTracks(options.performer, out->tracks)) {
+      const auto t = std::find_if(out->tracks.begin(),
+                                  out->tracks.end(),
+                                  [&](const TrackSummary& s) { return s.id == id; });
+      PerformerTrack2d p;
+      p.track_id = id;
+      p.segments = {FollowedSegment{id, t->first_frame, t->last_frame}};
+      followed->push_back(FollowedPerFrame(p.segments, frames));
+      out->performers.push_back(std::move(p));
+    }
+    return Status::Ok();
+  }
+  SILMOCAP_ASSIGN_OR_RETURN(std::vector<FollowedSegment> segments,
+                            ChoosePerformer(options.performer, out->tracks, pixel_track));
+  out->switches = segments.empty() ? 0 : static_cast<int>(segments.size()) - 1;
+  PerformerTrack2d p;
+  p.segments = std::move(segments);
+  followed->push_back(FollowedPerFrame(p.segments, frames));
+  out->performers.push_back(std::move(p));
+  return Status::Ok();
+}
+
+// Pass 2: the same front end again, and the 2D fit of each performer's track on each frame.
+Status FitPass(FrameSource& source,
+               const SolverOptions& options,
+               const std::vector<std::vector<int>>& followed,
+               int frames,
+               const ProgressCallback& progress,
+               const UserInputs* inputs,
+               TrackedSolve2d* out) {
+  SILMOCAP_ASSIGN_OR_RETURN(
+      auto fe,
+      TrackingFrontEnd::Start(source, options.background, options.silhouette, options.tracking));
+  const bool all = options.performer.mode == PerformerMode::kAll;
+  for (int index = 0; index < frames; ++index) {
+    const auto start = Clock::now();
+    SILMOCAP_ASSIGN_OR_RETURN(const bool more, fe->Next());
+    if (!more) {
+      return FailedPrecondition("{}: ended after {} frames on the second pass (expected {})",
+                                source.description(),
+                                index,
+                                frames);
+    }
+    const double front_ms = MsSince(start);
+    for (size_t p = 0; p < out->performers.size(); ++p) {
+      PerformerTrack2d& performer = out->performers[p];
+      const FollowedSegment& life =
+          performer.segments.empty() ? FollowedSegment{} : performer.segments[0];
+      if (all && (index < life.first_frame || index > life.last_frame)) continue;
+      const auto fit_start = Clock::now();
+      Frame2d result;
+      result.frame = index;
+      const int id = followed[p][index];
+      const TrackObservation* o = id > 0 ? fe->Find(id) : nullptr;
+      if (o == nullptr || (o->merged && options.performer.skip_merged)) {
+        result.status = "no_performer";
+        if (o != nullptr) ++performer.merged_frames;
+      } else {
+        result.track_id = id;
+        result.box = o->box;
+        result.silhouette_area_px = o->area_px;
+        // User inputs describe one performer: no prior for `all`.
+        SILMOCAP_RETURN_IF_ERROR(
+            FitFrameSilhouette(fe->Mask(id), index, options, all ? nullptr : inputs, &result)
+                .WithContext(fmt::format("{} frame {} track {}", source.description(), index, id)));
+        if (result.status != "ok") result.track_id = 0;
+      }
+      result.time_ms = front_ms + MsSince(fit_start);
+      performer.frames.push_back(std::move(result));
+    }
+    if (progress) progress(frames + index + 1);
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 StatusOr<TrackedSolve2d> SolveTracked2d(FrameSource& source,
@@ -73,76 +155,12 @@ StatusOr<TrackedSolve2d> SolveTracked2d(FrameSource& source,
   SILMOCAP_ASSIGN_OR_RETURN(TrackingPass pass, RunTrackingPass(source, options, progress));
   const int n = static_cast<int>(pass.frames.size());
   if (n == 0) return FailedPrecondition("{}: no frames", source.description());
-
   TrackedSolve2d out;
   out.tracks = SummarizeTracks(pass.frames, pass.ghosts, options.performer);
   out.track_frames = std::move(pass.frames);
-  const bool all = options.performer.mode == PerformerMode::kAll;
-  // followed[p][f]: the track performer p fits on frame f (0 = none).
   std::vector<std::vector<int>> followed;
-  if (all) {
-    for (int id : AllPerformerTracks(options.performer, out.tracks)) {
-      const auto t = std::find_if(
-          out.tracks.begin(), out.tracks.end(), [&](const TrackSummary& s) { return s.id == id; });
-      PerformerTrack2d p;
-      p.track_id = id;
-      p.segments = {FollowedSegment{id, t->first_frame, t->last_frame}};
-      followed.push_back(FollowedPerFrame(p.segments, n));
-      out.performers.push_back(std::move(p));
-    }
-  } else {
-    SILMOCAP_ASSIGN_OR_RETURN(std::vector<FollowedSegment> segments,
-                              ChoosePerformer(options.performer, out.tracks, pass.pixel_track));
-    out.switches = segments.empty() ? 0 : static_cast<int>(segments.size()) - 1;
-    PerformerTrack2d p;
-    p.segments = std::move(segments);
-    followed.push_back(FollowedPerFrame(p.segments, n));
-    out.performers.push_back(std::move(p));
-  }
-
-  // Pass 2: the same front end, and the fit of each followed track's silhouette.
-  SILMOCAP_ASSIGN_OR_RETURN(
-      auto fe,
-      TrackingFrontEnd::Start(source, options.background, options.silhouette, options.tracking));
-  const UserInputs* prior = all ? nullptr : inputs;
-  for (int index = 0; index < n; ++index) {
-    const auto start = Clock::now();
-    SILMOCAP_ASSIGN_OR_RETURN(const bool more, fe->Next());
-    if (!more) {
-      return FailedPrecondition("{}: ended after {} frames on the second pass (expected {})",
-                                source.description(),
-                                index,
-                                n);
-    }
-    const double front_ms = MsSince(start);
-    for (size_t p = 0; p < out.performers.size(); ++p) {
-      PerformerTrack2d& performer = out.performers[p];
-      const int id = followed[p][index];
-      if (all &&
-          (index < performer.segments[0].first_frame || index > performer.segments[0].last_frame)) {
-        continue;
-      }
-      const auto fit_start = Clock::now();
-      Frame2d result;
-      result.frame = index;
-      const TrackObservation* o = id > 0 ? fe->Find(id) : nullptr;
-      if (o == nullptr || (o->merged && options.performer.skip_merged)) {
-        result.status = "no_performer";
-        if (o != nullptr) ++performer.merged_frames;
-      } else {
-        result.track_id = id;
-        result.box = o->box;
-        result.silhouette_area_px = o->area_px;
-        SILMOCAP_RETURN_IF_ERROR(
-            FitFrameSilhouette(fe->Mask(id), index, options, prior, &result)
-                .WithContext(fmt::format("{} frame {} track {}", source.description(), index, id)));
-        if (result.status != "ok") result.track_id = 0;
-      }
-      result.time_ms = front_ms + MsSince(fit_start);
-      performer.frames.push_back(std::move(result));
-    }
-    if (progress) progress(n + index + 1);
-  }
+  SILMOCAP_RETURN_IF_ERROR(ChoosePerformers(options, pass.pixel_track, n, &out, &followed));
+  SILMOCAP_RETURN_IF_ERROR(FitPass(source, options, followed, n, progress, inputs, &out));
   return out;
 }
 
