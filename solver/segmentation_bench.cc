@@ -3,11 +3,14 @@
 // background, a moving rectangle, sensor noise). The full pipeline floor is >=
 // 50 frames/s at 640x480 on both cores, so this stage should take well under 10
 // ms per frame.
+#include <algorithm>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "solver/background.h"
+#include "solver/blob_tracker.h"
+#include "solver/components.h"
 #include "solver/segmentation_testing.h"
 #include "solver/silhouette.h"
 
@@ -104,6 +107,46 @@ BENCHMARK(BM_BackgroundSilhouetteKnn)
     ->Args({640, 480})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The stage the solve command puts where the silhouette was (issue 13): every component of the
+// cleaned foreground, the tracker and one track's mask, per 640x480 frame. Input: foreground
+// masks with four walkers (two crossing); the cost of Apply is BM_BackgroundSilhouette's.
+void BM_ComponentsAndTracking(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const int height = static_cast<int>(state.range(1));
+  std::vector<ImageGray8> masks;
+  for (int t = 0; t < kSequenceFrames; ++t) {
+    ImageGray8 m(width, height);
+    const int w = width / 20, h = height / 4;
+    for (const BoundingBox& b : {BoundingBox{20 + 6 * t, height / 8, w, h},
+                                 BoundingBox{width - 40 - 6 * t, height / 8 + 10, w, h},
+                                 BoundingBox{width / 3, height / 2 + 2 * t, w, h},
+                                 BoundingBox{width / 2 + 3 * t, height / 2, w, h}}) {
+      for (int y = std::max(0, b.y); y < std::min(height, b.y + b.height); ++y) {
+        for (int x = std::max(0, b.x); x < std::min(width, b.x + b.width); ++x) m.at(x, y) = 255;
+      }
+    }
+    masks.push_back(std::move(m));
+  }
+  const SilhouetteOptions options;
+  BlobTracker tracker(TrackerOptions{});
+  size_t t = 0;
+  int64_t observed = 0;
+  for (auto _ : state) {
+    StatusOr<ComponentSet> set = FindComponents(masks[t++ % masks.size()], options);
+    if (!set.ok()) {
+      state.SkipWithError(set.status().message().c_str());
+      return;
+    }
+    const std::vector<TrackObservation> seen = tracker.Update(set->components());
+    observed += static_cast<int64_t>(seen.size());
+    if (!seen.empty()) benchmark::DoNotOptimize(set->Mask(seen[0].components));
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["tracks_per_frame"] =
+      state.iterations() > 0 ? static_cast<double>(observed) / state.iterations() : 0.0;
+}
+BENCHMARK(BM_ComponentsAndTracking)->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace silmocap
