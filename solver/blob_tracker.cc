@@ -16,6 +16,11 @@ constexpr double kFragmentMargin = 0.1;
 // A track's observation (main component and fragments) spans at most this factor of the main
 // component's box height and width.
 constexpr double kMaxFragmentGrowth = 1.5;
+// A blob is two people merged only when the unmatched track predicted inside it is established
+// (seen on this many frames) and was seen within kMergeRecentFrames: a noise track, or a person
+// who left long ago, predicted into a walker must not stop the walker's track.
+constexpr int kMergeMinHits = 5;
+constexpr int kMergeRecentFrames = 5;
 
 double Iou(const BoundingBox& a, const BoundingBox& b) {
   const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
@@ -50,6 +55,7 @@ struct Track {
   BoundingBox box;            // last observed
   double cx = 0.0, cy = 0.0;  // last observed centroid
   int missed = 0;             // frames since last seen
+  int hits = 0;               // frames seen
   // Still period: where it began and how many frames it has lasted.
   double anchor_x = 0.0, anchor_y = 0.0;
   int still_frames = 0;
@@ -148,11 +154,14 @@ void JoinFragments(const std::vector<Track>& tracks,
 }
 
 // The observation of `t` made of `parts`, and, for an `existing` track, its update: Kalman
-// correction, last box, and the still period for ghosts.
+// correction, last box, and the still period for ghosts. A `merged` blob holds another person
+// too: its centroid and box are not this track's, so the track coasts on its prediction (its
+// velocity carries it through the crossing) and only stays alive.
 TrackObservation Observe(const std::vector<ForegroundComponent>& components,
                          const std::vector<int>& parts,
                          const TrackerOptions& o,
                          bool existing,
+                         bool merged,
                          Track* t) {
   TrackObservation obs;
   obs.track_id = t->id;
@@ -170,12 +179,21 @@ TrackObservation Observe(const std::vector<ForegroundComponent>& components,
   obs.centroid_y = obs.area_px > 0 ? sy / obs.area_px : components[parts[0]].centroid_y;
   // A new track's filter starts at this measurement (MakeKalman) and has no prediction to
   // correct yet.
+  ++t->hits;
   if (!existing) return obs;
+  t->missed = 0;
+  if (merged) {
+    obs.merged = true;
+    // Coast: the last box moves with the prediction (Predict), the filter is not corrected.
+    t->box = t->pred_box;
+    t->cx = t->pred_x;
+    t->cy = t->pred_y;
+    return obs;
+  }
   t->kalman.correct((cv::Mat_<double>(2, 1) << obs.centroid_x, obs.centroid_y));
   t->box = obs.box;
   t->cx = obs.centroid_x;
   t->cy = obs.centroid_y;
-  t->missed = 0;
   if (std::hypot(t->cx - t->anchor_x, t->cy - t->anchor_y) <=
       o.static_motion_fraction * t->box.height) {
     ++t->still_frames;
@@ -188,23 +206,27 @@ TrackObservation Observe(const std::vector<ForegroundComponent>& components,
   return obs;
 }
 
-// Merged blobs: an unmatched track seen on the previous frame (missed is 1 now; an older
-// prediction is a guess) predicted inside an observation's main component.
-void FlagMerged(const std::vector<Track>& tracks,
-                const std::vector<ForegroundComponent>& components,
-                const Assignment& a,
-                std::vector<TrackObservation>* seen) {
-  for (TrackObservation& obs : *seen) {
-    const BoundingBox& main = components[obs.components[0]].box;
-    for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
-      const Track& u = tracks[ti];
-      if (!a.parts[ti].empty() || u.missed != 1) continue;
+// Merged blobs: per track, whether an unmatched live track is predicted inside the main
+// component it was matched to (two people walking through each other form one blob).
+std::vector<bool> MergedTracks(const std::vector<Track>& tracks,
+                               const std::vector<ForegroundComponent>& components,
+                               const Assignment& a) {
+  std::vector<bool> merged(tracks.size(), false);
+  for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
+    if (a.parts[ti].empty()) continue;
+    const BoundingBox& main = components[a.parts[ti][0]].box;
+    for (int ui = 0; ui < static_cast<int>(tracks.size()); ++ui) {
+      const Track& u = tracks[ui];
+      if (!a.parts[ui].empty() || u.hits < kMergeMinHits || u.missed >= kMergeRecentFrames) {
+        continue;
+      }
       if (u.pred_x >= main.x && u.pred_x < main.x + main.width && u.pred_y >= main.y &&
           u.pred_y < main.y + main.height) {
-        obs.merged = true;
+        merged[ti] = true;
       }
     }
   }
+  return merged;
 }
 
 }  // namespace
@@ -256,15 +278,15 @@ std::vector<TrackObservation> BlobTracker::Update(
   for (Track& t : tracks) Predict(&t);
   Assignment a = AssignOneToOne(tracks, components, o.max_jump_fraction);
   JoinFragments(tracks, components, &a);
+  const std::vector<bool> merged = MergedTracks(tracks, components, a);
   std::vector<TrackObservation> seen;
   for (int ti = 0; ti < static_cast<int>(tracks.size()); ++ti) {
     if (a.parts[ti].empty()) {
       ++tracks[ti].missed;
       continue;
     }
-    seen.push_back(Observe(components, a.parts[ti], o, /*existing=*/true, &tracks[ti]));
+    seen.push_back(Observe(components, a.parts[ti], o, /*existing=*/true, merged[ti], &tracks[ti]));
   }
-  FlagMerged(tracks, components, a, &seen);
   tracks.erase(std::remove_if(tracks.begin(),
                               tracks.end(),
                               [&](const Track& t) { return t.missed > o.max_missed_frames; }),
@@ -280,7 +302,8 @@ std::vector<TrackObservation> BlobTracker::Update(
     t.cx = t.anchor_x = c.centroid_x;
     t.cy = t.anchor_y = c.centroid_y;
     tracks.push_back(std::move(t));
-    seen.push_back(Observe(components, {ci}, o, /*existing=*/false, &tracks.back()));
+    seen.push_back(
+        Observe(components, {ci}, o, /*existing=*/false, /*merged=*/false, &tracks.back()));
   }
   std::sort(seen.begin(), seen.end(), [](const TrackObservation& x, const TrackObservation& y) {
     return x.track_id < y.track_id;

@@ -52,9 +52,9 @@ struct TrackObservation {
   int area_px = 0;              // sum of their areas
   double centroid_x = 0.0, centroid_y = 0.0;  // area-weighted
   bool still = false;                         // ghost_frames reached: absorb and EndTrack
-  // A track that found no component of its own on this frame, and was seen on the previous
-  // one, is predicted inside this observation's main component: two people merged into one
-  // blob, so the silhouette is not this track's alone.
+  // A track that found no component of its own on this frame is predicted inside this
+  // observation's main component: two people merged into one blob, so the silhouette is not
+  // this track's alone. The track coasts on its prediction until they part.
   bool merged = false;
 };
 
