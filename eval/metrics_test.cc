@@ -271,7 +271,7 @@ TEST(ComputeSequenceMetrics, RejectsMismatchedFrames) {
   stray.frame = 7;
   auto m = ComputeSequenceMetrics(truth, {stray}, body);
   ASSERT_FALSE(m.ok());
-  EXPECT_NE(m.status().message().find("7"), std::string::npos);
+  EXPECT_NE(m.status().message().find('7'), std::string::npos);
   auto dup = ComputeSequenceMetrics(truth, {PerfectSolve(truth[0]), PerfectSolve(truth[0])}, body);
   EXPECT_FALSE(dup.ok());
   MetricsOptions bad;

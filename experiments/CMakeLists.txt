@@ -9,6 +9,7 @@ silmocap_add_library(silmocap_experiments
     method_ours_auto.cc
     method_taylor.cc
     render_cache.cc
+    performer_audit.cc
     report.cc
     run_experiment.cc
     run_methods.cc
@@ -39,11 +40,16 @@ add_executable(silmocap main.cc)
 target_link_libraries(silmocap PRIVATE silmocap_commands CLI11::CLI11 silmocap_warnings)
 set_target_properties(silmocap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
+# Whom `silmocap solve` followed on a real video, against a median background (scripts/bench_tracking).
+add_executable(performer_audit performer_audit_main.cc)
+target_link_libraries(performer_audit PRIVATE silmocap_experiments silmocap_warnings)
+set_target_properties(performer_audit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
 silmocap_add_test(silmocap_experiments_test
   SRCS config_test.cc option_tables_test.cc
   DEPS silmocap_experiments yaml-cpp nlohmann_json::nlohmann_json
 )
 silmocap_add_benchmark(pipeline_bench
   SRCS pipeline_bench.cc
-  DEPS silmocap_synth silmocap_solver TBB::tbb
+  DEPS silmocap_synth silmocap_solver TBB::tbb ${OpenCV_LIBS}
 )

@@ -20,6 +20,7 @@ namespace {
 struct SolveArgs {
   VideoSolveOptions options;
   std::string keyframes;
+  std::string performer;
   std::string fps;
   std::vector<std::string> sets;
   bool no_overlays = false;
@@ -31,6 +32,11 @@ Status RunSolve(SolveArgs& args) {
     StatusOr<KeyframeOptions> k = ParseKeyframeSpec(args.keyframes);
     if (!k.ok()) return k.status().WithContext("--keyframes " + args.keyframes);
     o.keyframes = *k;
+  }
+  if (!args.performer.empty()) {
+    SILMOCAP_RETURN_IF_ERROR(SolverOptionsTable()
+                                 .Set(&o.solver, "solver.performer.follow", args.performer)
+                                 .WithContext("--performer " + args.performer));
   }
   // Solver keys may be given with or without their "solver." prefix (fit2d.angle_divisions=8).
   SILMOCAP_RETURN_IF_ERROR(ApplySetFlags(SolverOptionsTable(), args.sets, &o.solver, "solver."));
@@ -44,6 +50,15 @@ Status RunSolve(SolveArgs& args) {
       const VideoSolveSummary summary,
       SolveVideo(o, Provenance(), [&progress](int done) { progress.Update(done); }));
   progress.Finish();
+  // Skipped files, a truncated video, a T-pose: known once the input has been read.
+  for (const std::string& note : summary.input_notes) std::fprintf(stderr, "%s\n", note.c_str());
+  if (summary.all_performers) {
+    std::printf("silmocap solve: %d frames, %d performers -> %s/performers/\n",
+                summary.frames,
+                summary.performers,
+                o.out_dir.c_str());
+    return Status::Ok();
+  }
   std::printf(
       "silmocap solve: %d frames (%d without performer), %zu key frames, 2D pass %.1f ms/frame "
       "-> %s\n",
@@ -66,6 +81,11 @@ void AddSolveCommand(CLI::App& app, int* exit_code) {
   cmd->add_option(
       "--inputs", args->options.inputs_file, "user inputs (YAML, see core/user_inputs.h)");
   cmd->add_option("--keyframes", args->keyframes, "every:K | list:A,B,... | auto[:W] [every:5]");
+  cmd->add_option("--performer",
+                  args->performer,
+                  "auto (longest-lived upright moving track) | ID | X,Y (track under that pixel) "
+                  "| all (every track of solver.performer.min_track_frames frames, into "
+                  "DIR/performers/ID/) [solver.performer.follow, default auto]");
   cmd->add_option(
       "--set", args->sets, "solver option key=value (repeatable), e.g. fit2d.angle_divisions=8");
   cmd->add_flag("--no-overlays", args->no_overlays, "skip overlays/ and contact_sheet.png");

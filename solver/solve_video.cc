@@ -9,6 +9,7 @@
 #include "core/frame_records.h"
 #include "core/option_table.h"
 #include "solver/frame_source.h"
+#include "solver/tracked_solve.h"
 
 namespace silmocap {
 namespace {
@@ -63,44 +64,71 @@ StatusOr<VideoSolveSummary> SolveVideo(
   if (!options.inputs_file.empty()) {
     SILMOCAP_ASSIGN_OR_RETURN(inputs, UserInputs::ReadYaml(options.inputs_file));
   }
-  SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> source, FrameSource::Open(options.input));
   VideoSolveSummary summary;
+  summary.all_performers = options.solver.performer.mode == PerformerMode::kAll;
+  if (summary.all_performers && inputs.CountInputs() > 0) {
+    return InvalidArgument(
+        "{}: user inputs describe one performer; with --performer all (solver.performer.follow) "
+        "there are several (solve one with --performer ID to use them)",
+        options.inputs_file);
+  }
+  SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> source, FrameSource::Open(options.input));
   summary.fps = ResolveFps(options);
   summary.user_inputs = inputs.CountInputs();
 
   // The user's orientation statements are the 2D fit's prior (Fit2dOptions::orientation_prior).
-  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<Frame2d> frames,
-                            Solve2dSequence(*source, options.solver, progress, {}, &inputs));
-  SILMOCAP_ASSIGN_OR_RETURN(
-      summary.keyframes,
-      KeyframesWithUserJoints(frames, options.keyframes, inputs, options.inputs_file));
-  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> solved,
-                            Lift3dSequence(frames, summary.keyframes, inputs, options.solver));
-  SILMOCAP_RETURN_IF_ERROR(WriteSolveOutputs(*source,
-                                             frames,
-                                             solved,
-                                             options.solver,
-                                             summary.fps,
-                                             options.out_dir,
-                                             options.write_overlays));
+  SILMOCAP_ASSIGN_OR_RETURN(const TrackedSolve2d tracked,
+                            SolveTracked2d(*source, options.solver, progress, &inputs));
+  summary.input_notes = source->notes();
+  summary.frames = static_cast<int>(tracked.track_frames.size());
+  summary.performers = static_cast<int>(tracked.performers.size());
+  summary.switches = tracked.switches;
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  if (ec) return Internal("{}: cannot create directory ({})", options.out_dir, ec.message());
+  const std::filesystem::path out(options.out_dir);
+  SILMOCAP_RETURN_IF_ERROR(WriteTracksJsonl(tracked, (out / "tracks.jsonl").string()));
 
-  double fit_ms = 0.0;
-  for (const Frame2d& f : frames) {
-    summary.no_performer_frames += f.status == FrameStatus::kNoPerformer ? 1 : 0;
-    fit_ms += f.time_ms;
+  if (summary.all_performers) {
+    SILMOCAP_RETURN_IF_ERROR(WriteAllPerformers(
+        *source, tracked, options.solver, options.keyframes, summary.fps, options.out_dir));
+  } else {
+    const std::vector<Frame2d>& frames = tracked.performers.at(0).frames;
+    SILMOCAP_ASSIGN_OR_RETURN(
+        summary.keyframes,
+        KeyframesWithUserJoints(frames, options.keyframes, inputs, options.inputs_file));
+    SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> solved,
+                              Lift3dSequence(frames, summary.keyframes, inputs, options.solver));
+    SILMOCAP_RETURN_IF_ERROR(WriteSolveOutputs(*source,
+                                               frames,
+                                               solved,
+                                               options.solver,
+                                               summary.fps,
+                                               options.out_dir,
+                                               options.write_overlays));
+    double fit_ms = 0.0;
+    for (const Frame2d& f : frames) {
+      summary.no_performer_frames += f.status == FrameStatus::kNoPerformer ? 1 : 0;
+      fit_ms += f.time_ms;
+    }
+    summary.fit_ms_per_frame = frames.empty() ? 0.0 : fit_ms / frames.size();
   }
-  summary.frames = static_cast<int>(frames.size());
-  summary.fit_ms_per_frame = frames.empty() ? 0.0 : fit_ms / frames.size();
 
-  // solve.json: what was run, with which options, from which tree.
+  // solve.json: what was run, with which options, from which tree (no timings, so that equal
+  // inputs give a byte-identical file).
   nlohmann::ordered_json j;
   j["input"] = options.input;
   j["inputs_file"] = options.inputs_file;
   j["user_inputs"] = summary.user_inputs;
   j["fps"] = summary.fps;
   j["frames"] = summary.frames;
-  j["no_performer_frames"] = summary.no_performer_frames;
-  j["keyframes"] = summary.keyframes;
+  if (!summary.all_performers) {
+    j["no_performer_frames"] = summary.no_performer_frames;
+    j["keyframes"] = summary.keyframes;
+  }
+  j["input_notes"] = summary.input_notes;
+  j["tracking"] =
+      nlohmann::ordered_json::parse(TrackingReportJson(tracked, options.solver.performer));
   nlohmann::ordered_json opts;
   opts["keyframes"] = KeyframeSpecString(options.keyframes);
   for (const auto& [k, v] : SolverOptionsTable().List(options.solver)) opts[k] = v;
@@ -108,8 +136,7 @@ StatusOr<VideoSolveSummary> SolveVideo(
   nlohmann::ordered_json prov;
   for (const auto& [k, v] : provenance) prov[k] = v;
   j["provenance"] = prov;
-  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic(
-      (std::filesystem::path(options.out_dir) / "solve.json").string(), j.dump(2) + "\n"));
+  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic((out / "solve.json").string(), j.dump(2) + "\n"));
   return summary;
 }
 

@@ -1,6 +1,8 @@
 // `silmocap solve` as a library call: a video or a folder of frames in, the solver's outputs
-// (poses.jsonl, motion.bvh, overlays, contact sheet, solve.json) out. The command only parses
-// flags into VideoSolveOptions.
+// (poses.jsonl, motion.bvh, overlays, contact sheet, tracks.jsonl, solve.json) out. The 2D pass
+// tracks every foreground component and follows the performer solver.performer.follow names
+// (solver/tracked_solve.h); with `all`, every performer is solved into DIR/performers/ID/. The
+// command only parses flags into VideoSolveOptions.
 #pragma once
 
 #include <string>
@@ -29,11 +31,15 @@ struct VideoSolveOptions {
 
 struct VideoSolveSummary {
   int frames = 0;
-  int no_performer_frames = 0;
-  std::vector<int> keyframes;  // frame indices that were lifted
-  int user_inputs = 0;         // inputs counted in the inputs file (Sec. 4)
-  double fps = 0.0;            // the BVH's rate
+  int no_performer_frames = 0;  // of the followed performer
+  std::vector<int> keyframes;   // frame indices that were lifted (of the followed performer)
+  int user_inputs = 0;          // inputs counted in the inputs file (Sec. 4)
+  double fps = 0.0;             // the BVH's rate
   double fit_ms_per_frame = 0.0;
+  bool all_performers = false;           // solver.performer.follow = all: DIR/performers/ID/
+  int performers = 0;                    // performers solved
+  int switches = 0;                      // times the followed track changed (auto / ID / X,Y)
+  std::vector<std::string> input_notes;  // skipped files, a truncated video (FrameSource::notes)
 };
 
 // The frames a solve reconstructs: the key-frame policy's choice plus every frame where the user

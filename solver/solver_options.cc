@@ -13,6 +13,8 @@ const OptionTable<SolverOptions>& SolverOptionsTable() {
     t->Nest(&O::silhouette, SilhouetteOptionsTable());
     t->Nest(&O::fit2d, Fit2dOptionsTable());
     t->Nest(&O::lift3d, Lift3dOptionsTable());
+    t->Nest(&O::tracking, TrackerOptionsTable());
+    t->Nest(&O::performer, PerformerOptionsTable());
     t->Enum("interpolation",
             &O::interpolation,
             ParseInterpolationMode,

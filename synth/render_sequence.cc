@@ -8,7 +8,10 @@ StatusOr<RenderSummary> RenderSequence(const RenderOptions& options,
                                        const RenderProvenance& provenance) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   SILMOCAP_ASSIGN_OR_RETURN(MotionClip clip, LoadMotionClip(options.motion, RenderBody(options)));
-  return RenderClip(clip, options, out_dir, progress, provenance);
+  SILMOCAP_ASSIGN_OR_RETURN(RenderSummary summary,
+                            RenderClip(clip, options, out_dir, progress, provenance));
+  summary.notes = clip.notes;
+  return summary;
 }
 
 }  // namespace silmocap
