@@ -35,7 +35,7 @@ const char kShortWalk[] =
 fs::path Scratch(const std::string& name) {
   // Per process: ctest runs the tests of this file in parallel processes.
   fs::path p = fs::path(testing::TempDir()) /
-                     ("silmocap_harness_e2e_" + std::to_string(getpid()) + "_" + name);
+               ("silmocap_harness_e2e_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
