@@ -47,13 +47,23 @@ Json MethodJson(const ScoredMethod& m, const RunRecord& run) {
 
 std::string FramesCsv(const std::vector<ScoredMethod>& methods) {
   std::string csv = "method,status";
-  for (const auto& [k, v] : Flatten(methods.front().metrics.frames.at(0))) csv += "," + k;
-  csv += "\n";
+  // Appends one character and one string at a time: GCC 12 at -O2 reports a false
+  // -Wrestrict on `"," + std::string&&` (GCC bug 105329), and CI builds with -Werror.
+  for (const auto& [k, v] : Flatten(methods.front().metrics.frames.at(0))) {
+    csv += ',';
+    csv += k;
+  }
+  csv += '\n';
   for (const ScoredMethod& m : methods) {
     for (const FrameMetrics& f : m.metrics.frames) {
-      csv += m.name + "," + f.status;
-      for (const auto& [k, v] : Flatten(f)) csv += "," + CsvNumber(v);
-      csv += "\n";
+      csv += m.name;
+      csv += ',';
+      csv += f.status;
+      for (const auto& [k, v] : Flatten(f)) {
+        csv += ',';
+        csv += CsvNumber(v);
+      }
+      csv += '\n';
     }
   }
   return csv;
