@@ -103,6 +103,7 @@ void AddRenderCommand(CLI::App& app, int* exit_code) {
   f.Add("--flicker", "render.flicker");
   f.Add("--supersampling", "render.supersampling");
   f.Add("--threads", "render.threads");
+  f.Add("--appearance", "render.appearance");
   f.AddSwitch("--shadow", "render.shadow");
   cmd->add_option("--set",
                   c->sets,

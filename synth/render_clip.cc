@@ -83,6 +83,7 @@ nlohmann::json SequenceJson(const RenderOptions& o,
       {"shadow", o.shadow},
       {"flicker", o.flicker},
       {"supersampling", o.supersampling},
+      {"appearance", std::string(AppearanceName(o.appearance))},
       {"seed", o.seed},
       {"fill", o.camera.fill},
       {"distance_m", o.camera.distance_m},
@@ -137,6 +138,7 @@ StatusOr<RenderSummary> RenderClip(const MotionClip& clip,
   fo.supersampling = options.supersampling;
   fo.threads = options.threads;
   fo.seed = options.seed;
+  fo.appearance = options.appearance;
   SILMOCAP_ASSIGN_OR_RETURN(auto renderer,
                             FrameRenderer::Create(rig, body, std::move(background), fo));
 

@@ -197,6 +197,17 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
     return c;
   };
 
+  // The body's colour where a ray hit it: the albedo at the hit's place on its segment, shaded.
+  auto body_colour = [&](const SceneHit& hit, const glm::dvec3& o, const glm::dvec3& d) {
+    const CylinderShape& c = shapes[hit.segment];
+    const glm::dvec3 rel = o + hit.t * d - c.base;
+    const double around =
+        std::atan2(glm::dot(rel, c.v_axis) / c.v_radius_m, glm::dot(rel, c.u_axis) / c.u_radius_m);
+    return ShadeLambert(
+        BodyAlbedo(opt.appearance, SegmentAt(hit.segment), glm::dot(rel, c.axis), around),
+        hit.normal);
+  };
+
   const auto frame_u = static_cast<uint64_t>(frame);
   const bool plain_background = !opt.shadow && opt.noise_sigma == 0.0 && gain == 1.0;
   auto render_tile = [&](const tbb::blocked_range2d<int>& tile) {
@@ -238,9 +249,8 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
           out->mask.pixels[idx] = centre_hit.segment >= 0 ? 255 : 0;
           glm::dvec3 colour(0.0);
           if (n == 1) {
-            colour = centre_hit.segment >= 0
-                         ? ShadeLambert(SegmentAt(centre_hit.segment), centre_hit.normal)
-                         : background_colour(x, y, raw_o, d);
+            colour = centre_hit.segment >= 0 ? body_colour(centre_hit, o, d)
+                                             : background_colour(x, y, raw_o, d);
           } else {
             for (int j = 0; j < n; ++j) {
               for (int i = 0; i < n; ++i) {
@@ -248,8 +258,8 @@ Status FrameRenderer::Render(const SkeletonPose& world_pose, int frame, Rendered
                 rays.Ray(x + (i + 0.5) / n, y + (j + 0.5) / n, &so, &sd, &sraw);
                 SceneHit sh;
                 if (may_hit) sh = scene.Intersect(so, sd);
-                colour += sh.segment >= 0 ? ShadeLambert(SegmentAt(sh.segment), sh.normal)
-                                          : background_colour(x, y, sraw, sd);
+                colour +=
+                    sh.segment >= 0 ? body_colour(sh, so, sd) : background_colour(x, y, sraw, sd);
               }
             }
             colour /= static_cast<double>(n * n);

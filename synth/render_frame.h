@@ -21,6 +21,7 @@
 #include "core/pose.h"
 #include "core/status.h"
 #include "synth/camera_rig.h"
+#include "synth/shading.h"
 
 namespace silmocap {
 
@@ -32,6 +33,9 @@ struct FrameRenderOptions {
   int threads = 0;           // worker threads, [0, 256]; 0 = all cores
   uint64_t seed = 1;         // seeds noise and flicker
   bool cull_to_body_bounds = true;  // skip primary rays outside the body's projected box
+  // How the body is dressed (synth/shading.h): clothed (skin, shirt, trousers) or parts (one
+  // saturated colour per part, for pictures).
+  Appearance appearance = Appearance::kClothed;
   Status Validate() const;
 };
 

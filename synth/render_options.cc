@@ -149,6 +149,12 @@ const OptionTable<RenderOptions>& RenderOptionsTable() {
     // The render is byte-identical for any thread count, so the count is not part of a hash.
     t->Integer("render.threads", &O::threads, InRange(0, 256), "worker threads (0 = all cores)")
         .hashed = false;
+    t->Enum("render.appearance",
+            &O::appearance,
+            ParseAppearance,
+            AppearanceName,
+            "clothed | parts",
+            "how the body is dressed: clothed (skin, shirt, trousers) or one colour per part");
     t->Double("body.height_m", &O::body_height_m, InRange(0.5, 3), "Table 1 body height (m)");
     t->Double("body.perturb",
               &O::body_perturb,

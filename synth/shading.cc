@@ -28,12 +28,48 @@ std::array<uint8_t, 3> PartColor(Segment s) {
 
 glm::dvec3 LightDirectionCamera() { return glm::normalize(glm::dvec3(-0.35, 0.5, 0.8)); }
 
-glm::dvec3 ShadeLambert(Segment s, const glm::dvec3& normal_camera) {
-  const auto c = PartColor(s);
-  const double lambert = std::max(0.0, glm::dot(normal_camera, LightDirectionCamera()));
-  const double k = kAmbient + (1.0 - kAmbient) * lambert;
-  return glm::dvec3(c[0] * k, c[1] * k, c[2] * k);
+std::string_view AppearanceName(Appearance a) {
+  return a == Appearance::kClothed ? "clothed" : "parts";
 }
+
+StatusOr<Appearance> ParseAppearance(std::string_view name) {
+  if (name == "clothed") return Appearance::kClothed;
+  if (name == "parts") return Appearance::kParts;
+  return InvalidArgument("appearance '{}': must be clothed or parts", name);
+}
+
+glm::dvec3 ShadeLambert(const glm::dvec3& albedo, const glm::dvec3& normal_camera) {
+  const double lambert = std::max(0.0, glm::dot(normal_camera, LightDirectionCamera()));
+  return albedo * (kAmbient + (1.0 - kAmbient) * lambert);
+}
+
+namespace {
+
+// The clothed body's three materials: a light skin tone, a mustard shirt and denim trousers;
+// mid-tones that shading still shows on, chosen apart from the backgrounds in data/backgrounds
+// (white and grey facades, brick, cobbles, lawn, sky), as a person who stands out from the
+// background would dress: the paper assumes a silhouette by image subtraction (Sec. 3.2), which
+// a performer in the colours of the wall behind would defeat for any method.
+constexpr std::array<double, 3> kSkin = {205.0, 160.0, 130.0};
+constexpr std::array<double, 3> kShirt = {200.0, 160.0, 50.0};
+constexpr std::array<double, 3> kTrousers = {45.0, 60.0, 100.0};
+
+const std::array<double, 3>& ClothedColor(Segment s) {
+  switch (s) {
+    case Segment::kHead:
+    case Segment::kLeftLowerArm:
+    case Segment::kRightLowerArm:
+      return kSkin;
+    case Segment::kTorso:
+    case Segment::kLeftUpperArm:
+    case Segment::kRightUpperArm:
+      return kShirt;
+    default:
+      return kTrousers;
+  }
+}
+
+}  // namespace
 
 namespace {
 uint64_t SplitMix(uint64_t x) {
@@ -63,6 +99,35 @@ void GaussianPair(
   const double a = 2.0 * M_PI * u2;
   *n0 = r * std::cos(a);
   *n1 = r * std::sin(a);
+}
+
+glm::dvec3 BodyAlbedo(Appearance appearance, Segment s, double axial_m, double around_rad) {
+  if (appearance == Appearance::kParts) {
+    const auto c = PartColor(s);
+    return glm::dvec3(c[0], c[1], c[2]);
+  }
+  // Value noise: a hash per cell corner, bilinear between corners, so that the texture has no
+  // edges of its own (an edge inside a part would read as an occluding contour). Around the axis
+  // the 12 cells wrap.
+  constexpr double kCellM = 0.03;
+  constexpr int kCellsAround = 12;
+  const double u = axial_m / kCellM;
+  double turn = around_rad / (2.0 * M_PI);
+  turn -= std::floor(turn);
+  const double v = turn * kCellsAround;
+  const double fu = std::floor(u), fv = std::floor(v);
+  const auto iu = static_cast<int64_t>(fu);
+  const auto iv = static_cast<int64_t>(fv);
+  auto corner = [&](int64_t a, int64_t b) {
+    const uint64_t cell = static_cast<uint64_t>(a) * 64 + static_cast<uint64_t>(b % kCellsAround);
+    return UniformFromHash(HashCounters(0xC107ull, static_cast<uint64_t>(Index(s)), cell, 7));
+  };
+  const double tu = u - fu, tv = v - fv;
+  const double value = (1 - tu) * ((1 - tv) * corner(iu, iv) + tv * corner(iu, iv + 1)) +
+                       tu * ((1 - tv) * corner(iu + 1, iv) + tv * corner(iu + 1, iv + 1));
+  const double k = 1.0 + 0.12 * (value - 0.5);  // +-6%
+  const auto& c = ClothedColor(s);
+  return glm::dvec3(c[0] * k, c[1] * k, c[2] * k);
 }
 
 double FlickerGain(uint64_t seed, int frame, double flicker) {
