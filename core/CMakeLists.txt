@@ -8,6 +8,7 @@ silmocap_add_library(silmocap_core
     file_io.cc
     frame_records.cc
     image_io.cc
+    joint_limits.cc
     library_versions.cc
     option_table.cc
     orientation.cc
@@ -31,6 +32,7 @@ silmocap_add_test(silmocap_core_test
     file_io_test.cc
     frame_records_test.cc
     image_io_test.cc
+    joint_limits_test.cc
     orientation_test.cc
     pose_test.cc
     user_inputs_test.cc

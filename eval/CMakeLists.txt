@@ -3,6 +3,7 @@ silmocap_add_library(silmocap_eval
   SRCS
     metrics.cc
     procrustes.cc
+    sequence_user.cc
     simulated_user.cc
   DEPS silmocap_core
   PRIVATE_DEPS Eigen3::Eigen

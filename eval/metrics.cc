@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include "core/joint_limits.h"
+#include "core/orientation.h"
 #include "eval/procrustes.h"
 
 namespace silmocap {
@@ -63,6 +65,8 @@ struct FrameSamples {
   std::array<bool, kNumSegments> depth_counted{};
   std::array<bool, kNumSegments> depth_error{};
   int swaps = 0;
+  bool orientation_correct = false;
+  double limit_excess_deg = kNaN;
   FrameMetrics row;
 };
 
@@ -165,6 +169,12 @@ FrameSamples MeasureFrame(const FrameTruth& t,
     if (mirrored < own) ++fs.swaps;
   }
   row.lr_swaps = fs.swaps;
+
+  // Orientation class and joint limits, from the estimate's own parameters.
+  fs.orientation_correct = OrientationFromYaw(s->params.torso_yaw_deg()) == t.orientation;
+  row.orientation_correct = fs.orientation_correct;
+  fs.limit_excess_deg = MaxJointLimitExcessDeg(ToSkeleton(s->params));
+  row.joint_limit_excess_deg = fs.limit_excess_deg;
   return fs;
 }
 
@@ -193,7 +203,8 @@ double AccelErrorM(const FrameSamples& a, const FrameSamples& b, const FrameSamp
 SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
                         const std::vector<int>& subset,  // indices into `all`
                         const std::map<int, int>& index_of_frame,
-                        double height_m) {
+                        double height_m,
+                        const MetricsOptions& options) {
   SubsetMetrics m;
   std::vector<double> j_px, j_pct, ang, mpjae, pa, accel;
   std::array<std::vector<double>, kNumSegments> seg_j2d, seg_ang, seg_mpjae;
@@ -242,6 +253,8 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
     if (std::isfinite(f.pa_mpjpe_pct)) pa.push_back(f.pa_mpjpe_pct);
     m.lr_swap_count += f.swaps;
     m.lr_limb_count += static_cast<int>(kLimbs.size());
+    if (f.orientation_correct) ++m.orientation_correct;
+    if (f.limit_excess_deg > options.joint_limit_tolerance_deg) ++m.joint_limit_violations;
     // Acceleration at this frame needs its two neighbours, both scored.
     auto prev = index_of_frame.find(f.truth->frame - 1);
     auto next = index_of_frame.find(f.truth->frame + 1);
@@ -260,6 +273,8 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
   m.pa_mpjpe_pct_height = ComputeErrorStats(pa);
   m.depth_dir_error_rate = Rate(m.depth_dir_errors, m.depth_dir_count);
   m.lr_swap_rate = Rate(m.lr_swap_count, m.lr_limb_count);
+  m.orientation_accuracy = Rate(m.orientation_correct, m.scored_frames);
+  m.joint_limit_violation_rate = Rate(m.joint_limit_violations, m.scored_frames);
   if (accel.empty()) {
     m.accel_err_pct_height = kNaN;
   } else {
@@ -304,6 +319,8 @@ void AddSubset(const std::string& prefix,
   out->emplace_back(prefix + "depth_dir_error_rate", m.depth_dir_error_rate);
   out->emplace_back(prefix + "depth_dir_count", m.depth_dir_count);
   out->emplace_back(prefix + "lr_swap_rate", m.lr_swap_rate);
+  out->emplace_back(prefix + "orientation_accuracy", m.orientation_accuracy);
+  out->emplace_back(prefix + "joint_limit_violation_rate", m.joint_limit_violation_rate);
   out->emplace_back(prefix + "accel_err_pct_height", m.accel_err_pct_height);
   out->emplace_back(prefix + "time_ms_per_frame", m.time_ms_per_frame);
   for (int i = 0; i < kNumSegments; ++i) {
@@ -383,6 +400,10 @@ Status MetricsOptions::Validate() const {
     return InvalidArgument("metrics.foreshortening_threshold = {}: must be in (0, 1]",
                            foreshortening_threshold);
   }
+  if (!(joint_limit_tolerance_deg >= 0.0 && joint_limit_tolerance_deg <= 90.0)) {
+    return InvalidArgument("metrics.joint_limit_tolerance_deg = {}: must be in [0, 90]",
+                           joint_limit_tolerance_deg);
+  }
   if (!(min_segment_px >= 0.0) || !std::isfinite(min_segment_px)) {
     return InvalidArgument("metrics.min_segment_px = {}: must be >= 0", min_segment_px);
   }
@@ -430,8 +451,8 @@ StatusOr<SequenceMetrics> ComputeSequenceMetrics(const std::vector<FrameTruth>& 
   }
 
   SequenceMetrics m;
-  m.all = Aggregate(samples, all_idx, truth_index, height_m);
-  m.keyframes = Aggregate(samples, key_idx, truth_index, height_m);
+  m.all = Aggregate(samples, all_idx, truth_index, height_m, options);
+  m.keyframes = Aggregate(samples, key_idx, truth_index, height_m, options);
   for (const auto& f : samples) m.frames.push_back(f.row);
   AddSilhouetteScores({}, &m);
   m.input_ratio = kNaN;
@@ -491,6 +512,8 @@ std::vector<std::pair<std::string, double>> Flatten(const FrameMetrics& f) {
       {"depth_dir_count", static_cast<double>(f.depth_dir_count)},
       {"depth_dir_errors", static_cast<double>(f.depth_dir_errors)},
       {"lr_swaps", static_cast<double>(f.lr_swaps)},
+      {"orientation_correct", f.orientation_correct ? 1.0 : 0.0},
+      {"joint_limit_excess_deg", f.joint_limit_excess_deg},
       {"time_ms", f.time_ms},
   };
 }

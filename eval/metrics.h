@@ -59,8 +59,13 @@ StatusOr<MaskScores> CompareMasks(const ImageGray8& estimated, const ImageGray8&
 struct MetricsOptions {
   // Depth-direction errors are counted only on segments whose TRUE foreshortening is below this
   // (a nearly parallel segment has no meaningful nearer end), and never on the head (it has no
-  // direction of its own). Range (0, 1].
-  double foreshortening_threshold = 0.95;
+  // direction of its own). Range (0, 1]. `run` sets it to the user's direction rule
+  // (user.foreshortening_threshold), so depth_dir_error_rate is the depth-sign error
+  // rate: segments that need a direction by the rule and whose sign is wrong.
+  double foreshortening_threshold = 0.99;
+  // A frame violates the joint limits (core/joint_limits.h) when a joint lies more than this
+  // outside its range (degrees, [0, 90]): the lift's own rounding must not count.
+  double joint_limit_tolerance_deg = 1.0;
   // In-plane angle errors are skipped for a segment shorter than this on the image, in the
   // truth or the estimate (its angle is undefined). Pixels, range >= 0.
   double min_segment_px = 2.0;
@@ -97,6 +102,13 @@ struct SubsetMetrics {
   int lr_swap_count = 0;  // frame-limbs judged swapped
   int lr_limb_count = 0;  // frame-limbs examined (4 limbs per scored frame)
   double lr_swap_rate = 0.0;
+  // Body orientation (core/orientation.h): frames whose estimated torso yaw falls in the true
+  // class, over the scored frames.
+  int orientation_correct = 0;
+  double orientation_accuracy = 0.0;
+  // Scored frames with a joint outside the limits table by more than the tolerance.
+  int joint_limit_violations = 0;
+  double joint_limit_violation_rate = 0.0;
   // Mean over joints and triples of consecutive scored frames (frame t-1, t, t+1, with t in the
   // subset) of |second difference of estimated joints - that of true joints|, both root-aligned
   // (pelvis subtracted per frame), in % of height per frame^2. NaN when no triple exists.
@@ -120,6 +132,8 @@ struct FrameMetrics {
   int depth_dir_count = 0;
   int depth_dir_errors = 0;
   int lr_swaps = 0;  // swapped limbs out of 4
+  bool orientation_correct = false;
+  double joint_limit_excess_deg = 0.0;  // the largest excess over the limits (NaN for a miss)
   double time_ms = 0.0;
 };
 
@@ -156,7 +170,8 @@ void SetUserInputs(const InputCounts& inputs, int baseline_inputs, SequenceMetri
 //   frames, scored_frames, missed_frames, no_performer_frames, miss_rate,
 //   joint2d_err_px.{mean,median,p95}, joint2d_err_pct_height.{mean,median,p95},
 //   pck_0.05, pck_0.10, angle2d_err_deg.{...}, mpjae_deg.{...}, pa_mpjpe_pct_height.{...},
-//   depth_dir_error_rate, depth_dir_count, lr_swap_rate, accel_err_pct_height,
+//   depth_dir_error_rate, depth_dir_count, lr_swap_rate, orientation_accuracy,
+//   joint_limit_violation_rate, accel_err_pct_height,
 //   time_ms_per_frame, segment.<segment>.{joint2d_err_pct_height.*, angle2d_err_deg.*,
 //   mpjae_deg.*, depth_dir_error_rate},
 // then (top level only) silhouette_{iou,precision,recall,f_measure}.{mean,median,p95},
@@ -166,7 +181,8 @@ std::vector<std::pair<std::string, double>> Flatten(const SequenceMetrics& metri
 
 // One frames.csv row: frame, keyframe (0/1), scored (0/1), joint2d_err_px,
 // joint2d_err_pct_height, pck_0.05, angle2d_err_deg, mpjae_deg, pa_mpjpe_pct_height,
-// depth_dir_count, depth_dir_errors, lr_swaps, time_ms. (The status string is FrameMetrics::
+// depth_dir_count, depth_dir_errors, lr_swaps, orientation_correct (0/1), joint_limit_excess_deg,
+// time_ms. (The status string is FrameMetrics::
 // status.)
 std::vector<std::pair<std::string, double>> Flatten(const FrameMetrics& frame);
 

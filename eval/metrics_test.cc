@@ -38,6 +38,34 @@ std::vector<FrameTruth> Sequence(int n, const BodyDimensions& body) {
   return truth;
 }
 
+TEST(ComputeSequenceMetrics, OrientationAccuracyAndJointLimitViolations) {
+  const BodyDimensions body = Table1Body();
+  const auto truth = Sequence(4, body);
+  std::vector<SolvedFrame> solved;
+  for (const auto& t : truth) solved.push_back(PerfectSolve(t));
+  auto m = ComputeSequenceMetrics(truth, solved, body);
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  EXPECT_DOUBLE_EQ(m->all.orientation_accuracy, 1.0);
+  EXPECT_DOUBLE_EQ(m->all.joint_limit_violation_rate, 0.0);
+
+  // Frame 1 faces away (yaw + 180: another class). Frame 2's left shank points 60 degrees
+  // forward of the straight thigh (a knee flexes backward only): facing the camera (yaw 0),
+  // forward is +z, i.e. a positive tilt (core/pose.h). One frame of four each.
+  solved[1].params.torso_yaw_deg() += 180.0;
+  solved[2].params.set_tilt_deg(Segment::kLeftLowerLeg, 60.0);
+  m = ComputeSequenceMetrics(truth, solved, body);
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  EXPECT_DOUBLE_EQ(m->all.orientation_accuracy, 0.75);
+  EXPECT_FALSE(m->frames[1].orientation_correct);
+  EXPECT_TRUE(m->frames[0].orientation_correct);
+  EXPECT_DOUBLE_EQ(m->all.joint_limit_violation_rate, 0.25);
+  EXPECT_GT(m->frames[2].joint_limit_excess_deg, 1.0);
+  EXPECT_NEAR(m->frames[0].joint_limit_excess_deg, 0.0, 1e-9);
+  const auto flat = Flatten(*m);
+  EXPECT_DOUBLE_EQ(Get(flat, "orientation_accuracy"), 0.75);
+  EXPECT_DOUBLE_EQ(Get(flat, "joint_limit_violation_rate"), 0.25);
+}
+
 TEST(ComputeErrorStats, HandComputedQuantiles) {
   ErrorStats s = ComputeErrorStats({4.0, 1.0, 3.0, 2.0});
   EXPECT_EQ(s.count, 4);
@@ -187,7 +215,9 @@ TEST(ComputeSequenceMetrics, DepthDirectionErrorOnlyWhereForeshortened) {
   q.set_tilt_deg(Segment::kRightUpperLeg, -10.0);  // also wrong, but not counted
   SolvedFrame s = PerfectSolve(t);
   s.joints3d = ForwardKinematics(q, body);
-  auto m = ComputeSequenceMetrics({t}, {s}, body);
+  MetricsOptions at_095;  // the rule this test is written for (the default is 0.99)
+  at_095.foreshortening_threshold = 0.95;
+  auto m = ComputeSequenceMetrics({t}, {s}, body, at_095);
   ASSERT_TRUE(m.ok());
   EXPECT_EQ(m->all.depth_dir_count, 1);
   EXPECT_EQ(m->all.depth_dir_errors, 1);
@@ -380,7 +410,9 @@ TEST(Flatten, StableNamesIncludingTheHarnessKeys) {
   for (size_t i = 0; i < flat.size(); ++i) EXPECT_EQ(flat[i].first, flat2[i].first);
   const auto row = Flatten(m->frames[0]);
   EXPECT_EQ(row.front().first, "frame");
-  EXPECT_EQ(row.size(), 13u);
+  EXPECT_EQ(row.size(), 15u);
+  EXPECT_EQ(row[row.size() - 3].first, "orientation_correct");
+  EXPECT_EQ(row[row.size() - 2].first, "joint_limit_excess_deg");
 }
 
 }  // namespace

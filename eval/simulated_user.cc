@@ -117,7 +117,21 @@ std::vector<KeyframeInput> OrientationAndDirections(const std::vector<const Fram
   return entries;
 }
 
-Segment ReferenceSegment(Joint j) {
+// Image-plane angle (deg in [0, 360), 0 = right, 90 = up) of the vector a -> b in pixels.
+double ImageAngleDeg(const glm::dvec2& a, const glm::dvec2& b) {
+  const double deg = std::atan2(-(b.y - a.y), b.x - a.x) * 180.0 / M_PI;
+  return deg < 0.0 ? deg + 360.0 : deg;
+}
+
+UserInputs ToUserInputs(const std::vector<KeyframeInput>& entries) {
+  UserInputs inputs;
+  for (const auto& e : entries) inputs.Add(e);
+  return inputs;
+}
+
+}  // namespace
+
+Segment CorrectionReferenceSegment(Joint j) {
   switch (j) {
     case Joint::kHeadTop:
       return Segment::kHead;
@@ -148,20 +162,6 @@ Segment ReferenceSegment(Joint j) {
   }
   return Segment::kTorso;
 }
-
-// Image-plane angle (deg in [0, 360), 0 = right, 90 = up) of the vector a -> b in pixels.
-double ImageAngleDeg(const glm::dvec2& a, const glm::dvec2& b) {
-  const double deg = std::atan2(-(b.y - a.y), b.x - a.x) * 180.0 / M_PI;
-  return deg < 0.0 ? deg + 360.0 : deg;
-}
-
-UserInputs ToUserInputs(const std::vector<KeyframeInput>& entries) {
-  UserInputs inputs;
-  for (const auto& e : entries) inputs.Add(e);
-  return inputs;
-}
-
-}  // namespace
 
 Status SimulatedUserOptions::Validate() const {
   SILMOCAP_RETURN_IF_ERROR(
@@ -235,8 +235,8 @@ StatusOr<UserInputs> SimulateUser(const std::vector<FrameTruth>& truth,
     for (int j = 0; j < kNumJoints; ++j) {
       const Joint joint = JointAt(j);
       if (joint == Joint::kPelvis) continue;  // not a clicked joint (rule 3)
-      const double tolerance_px =
-          options.occlusion_tolerance * true_body.length(ReferenceSegment(joint)) * t.scale;
+      const double tolerance_px = options.occlusion_tolerance *
+                                  true_body.length(CorrectionReferenceSegment(joint)) * t.scale;
       const double off_px = glm::length(automatic.joints_px[j] - t.joints2d[j]);
       if (off_px <= tolerance_px) continue;  // also false for NaN: a NaN joint is corrected
       entries[k].joints_px[joint] = t.joints2d[j];

@@ -32,12 +32,17 @@ struct InputCounts {
 struct SimulatedUserOptions {
   // A segment "needs" a foreshortening direction when its true foreshortening (projected length
   // / true length at the local scale, FrameTruth::segments) is below this. Range (0, 1].
-  double foreshortening_threshold = 0.95;
+  double foreshortening_threshold = 0.99;
   // An automatic 2D joint is corrected when it is further from the truth than this fraction of
   // the reference segment's length on the image (true length * FrameTruth::scale). Range > 0.
   double occlusion_tolerance = 0.10;
   Status Validate() const;
 };
+
+// The segment whose true image length sets a joint's correction tolerance (rule 3 of
+// simulated_user.cc): the segment ending at the joint; for the shoulders and hips, which end
+// none, the segment starting there.
+Segment CorrectionReferenceSegment(Joint j);
 
 // The user of our method, with occluded-joint corrections. `keyframes` are FrameTruth::frame
 // values (strictly increasing, each present in `truth`); `automatic_performer_sided[k]` is the
@@ -63,7 +68,7 @@ struct TaylorClickOptions {
   // on every platform).
   uint64_t seed = 1;
   // Same rule as SimulatedUserOptions::foreshortening_threshold. Range (0, 1].
-  double foreshortening_threshold = 0.95;
+  double foreshortening_threshold = 0.99;
   Status Validate() const;
 };
 

@@ -91,7 +91,9 @@ TEST(SimulateUser, UnforeshortenedSegmentsKeepTheDirectionInEffect) {
   // The head never needs a direction, however foreshortened.
   SetSegment(&truth[0], Segment::kHead, 0.3, NearerEnd::kDistal);
   InputCounts c;
-  ASSERT_TRUE(SimulateUserWithoutCorrections(truth, {0, 1, 2}, {}, &c).ok());
+  SimulatedUserOptions loose;  // the 0.95 rule (the default is 0.99)
+  loose.foreshortening_threshold = 0.95;
+  ASSERT_TRUE(SimulateUserWithoutCorrections(truth, {0, 1, 2}, loose, &c).ok());
   EXPECT_EQ(c.directions, 1);
   // With a threshold above 0.97 the middle frame needs its own direction: two flips more.
   SimulatedUserOptions strict;

@@ -35,7 +35,7 @@ struct ExperimentUserOptions {
   double click_noise_px = 2.0;             // Gaussian sigma of a simulated click (px), [0, 100]
   double occlusion_tolerance = 0.1;        // joint correction when the automatic joint is further
                                            // than this fraction of the segment length, (0, 10]
-  double foreshortening_threshold = 0.95;  // direction needed below this projected/true ratio,
+  double foreshortening_threshold = 0.99;  // direction needed below this projected/true ratio,
                                            // (0, 1]
   uint64_t seed = 1;                       // click-noise generator seed
 };

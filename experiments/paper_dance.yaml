@@ -24,7 +24,7 @@ keyframes: "list:0,6,12,19,25,31,37,44,50,56,62,68,75,81,87,93,100,106,112,118,1
 user:
   click_noise_px: 2.0
   occlusion_tolerance: 0.1
-  foreshortening_threshold: 0.95
+  foreshortening_threshold: 0.99
   seed: 11
 paper:
   ours: 59

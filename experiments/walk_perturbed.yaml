@@ -21,5 +21,5 @@ keyframes: "list:0,5,10,15,20,25,30,35,40,46,51,56,61,66,71,76,81"
 user:
   click_noise_px: 2.0
   occlusion_tolerance: 0.1
-  foreshortening_threshold: 0.95
+  foreshortening_threshold: 0.99
   seed: 11

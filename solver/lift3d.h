@@ -37,7 +37,7 @@ struct Lift3dOptions {
   // for the others the direction in effect may be stale, and Eq. (5) is at its most sensitive
   // there (a 3% length error on a nearly parallel segment gives a 14 degree tilt). Matches the
   // simulated user's default threshold. Range (0, 1]; 1 = always Eq. (5) (the paper).
-  double in_plane_ratio = 0.95;
+  double in_plane_ratio = 0.99;
   // Checks every field against Lift3dOptionsTable() ("solver.lift3d.<key> = ...").
   Status Validate() const;
 };

@@ -180,12 +180,12 @@ TEST(LiftTo3d, TooLongProjectionIsClampedAndFlagged) {
 }
 
 TEST(LiftTo3d, NearlyUnforeshortenedSegmentsLieInTheImagePlane) {
-  // With the default in_plane_ratio (0.95), a segment whose projected length is >= 95% of its
-  // model length gets dZ = 0 whatever direction is in effect; a clearly foreshortened one keeps
-  // Eq. (5).
+  // With the default in_plane_ratio (0.99, the direction rule's threshold), a segment whose
+  // projected length is >= 99% of its model length gets dZ = 0 whatever direction is in effect;
+  // a clearly foreshortened one keeps Eq. (5).
   const BodyDimensions body = Table1Body(1.75);
   PoseParams truth = TestPose(-30.0, 8.0);
-  truth.set_tilt_deg(Segment::kLeftUpperArm, 10.0);   // cos 10 = 0.985: looks unforeshortened
+  truth.set_tilt_deg(Segment::kLeftUpperArm, 6.0);    // cos 6 = 0.9945: looks unforeshortened
   truth.set_tilt_deg(Segment::kRightUpperArm, 40.0);  // cos 40 = 0.77: clearly foreshortened
   Projected p = ProjectPose(truth, body);
   p.inputs.direction[Index(Segment::kLeftUpperArm)] = DepthDirection::kAway;  // stale, wrong sign
@@ -198,7 +198,7 @@ TEST(LiftTo3d, NearlyUnforeshortenedSegmentsLieInTheImagePlane) {
   options.in_plane_ratio = 1.0;
   r = LiftTo3d(p.pose2d, p.inputs, options);
   ASSERT_TRUE(r.ok());
-  EXPECT_NEAR(r->params.tilt_deg(Segment::kLeftUpperArm), -10.0, 1e-6);
+  EXPECT_NEAR(r->params.tilt_deg(Segment::kLeftUpperArm), -6.0, 1e-6);
   options.in_plane_ratio = 0.0;
   EXPECT_FALSE(LiftTo3d(p.pose2d, p.inputs, options).ok());
 }
