@@ -7,6 +7,8 @@ silmocap_add_library(silmocap_experiments
     gate.cc
     method_ours.cc
     method_ours_auto.cc
+    method_paper.cc
+    method_paper_auto.cc
     method_taylor.cc
     render_cache.cc
     performer_audit.cc
@@ -27,6 +29,7 @@ target_compile_definitions(silmocap_experiments PRIVATE SILMOCAP_SOURCE_DIR="${P
 silmocap_add_library(silmocap_commands
   SRCS
     gate_command.cc
+    prior_command.cc
     render_command.cc
     report_command.cc
     run_command.cc

@@ -16,5 +16,6 @@ void AddRunCommand(CLI::App& app, int* exit_code);     // experiments/run_comman
 void AddReportCommand(CLI::App& app, int* exit_code);  // experiments/report_command.cc
 void AddSweepCommand(CLI::App& app, int* exit_code);   // experiments/sweep_command.cc
 void AddGateCommand(CLI::App& app, int* exit_code);    // experiments/gate_command.cc
+void AddPriorCommand(CLI::App& app, int* exit_code);   // experiments/prior_command.cc
 
 }  // namespace silmocap

@@ -30,16 +30,26 @@ struct MetricSpec {
 // deterministic, so noise only comes from compiler/library changes) and narrower than the effect
 // of a real regression such as Algorithm 1 with 2 divisions.
 constexpr MetricSpec kDefaultMetrics[] = {
-    {"methods.ours.mpjae_deg.mean", true, 1.0, 0.10},
-    {"methods.ours.keyframes.mpjae_deg.mean", true, 1.0, 0.10},
+    // The paper's method (its figures stay reproducible).
+    {"methods.paper.mpjae_deg.mean", true, 1.0, 0.10},
+    {"methods.paper.keyframes.mpjae_deg.mean", true, 1.0, 0.10},
+    {"methods.paper_auto.mpjae_deg.mean", true, 1.0, 0.10},
+    {"methods.paper.joint2d_err_pct_height.median", true, 0.3, 0.10},
+    {"methods.paper_auto.joint2d_err_pct_height.median", true, 0.3, 0.10},
+    {"methods.paper.pa_mpjpe_pct_height.mean", true, 0.5, 0.10},
+    {"methods.paper.pck_0.05", false, 0.03, 0.05},
+    {"methods.paper.inputs", true, 2.0, 0.10},
+    {"methods.paper.silhouette_iou.mean", false, 0.02, 0.0},
+    // The sequence solver, without and with its user.
     {"methods.ours_auto.mpjae_deg.mean", true, 1.0, 0.10},
-    {"methods.ours.joint2d_err_pct_height.median", true, 0.3, 0.10},
     {"methods.ours_auto.joint2d_err_pct_height.median", true, 0.3, 0.10},
+    {"methods.ours_auto.depth_dir_error_rate", true, 0.03, 0.10},
+    {"methods.ours_auto.orientation_accuracy", false, 0.05, 0.0},
+    {"methods.ours.mpjae_deg.mean", true, 1.0, 0.10},
     {"methods.ours.pa_mpjpe_pct_height.mean", true, 0.5, 0.10},
-    {"methods.ours.pck_0.05", false, 0.03, 0.05},
     {"methods.ours.inputs", true, 2.0, 0.10},
+    // The baseline.
     {"methods.taylor.mpjae_deg.mean", true, 1.0, 0.10},
-    {"methods.ours.silhouette_iou.mean", false, 0.02, 0.0},
 };
 
 std::string Fmt(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "nan"; }

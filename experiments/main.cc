@@ -17,6 +17,7 @@ int main(int argc, char** argv) try {
   silmocap::AddReportCommand(app, &exit_code);
   silmocap::AddSweepCommand(app, &exit_code);
   silmocap::AddGateCommand(app, &exit_code);
+  silmocap::AddPriorCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

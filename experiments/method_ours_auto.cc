@@ -1,5 +1,5 @@
-// ours_auto: the paper's method with the user's orientation and directions only (Sec. 3.4), the
-// automatic 2D joints everywhere (no joint is corrected).
+// ours_auto: the sequence solver (solver/sequence_solver.h) with no user input at all: it
+// tracks the clip, infers the orientation, the sides and every depth sign, and lifts every frame.
 #include "experiments/run_method.h"
 
 namespace silmocap {
@@ -9,12 +9,12 @@ class OursAutoMethod : public RunMethod {
  public:
   std::string_view name() const override { return "ours_auto"; }
 
+  bool uses_sequence() const override { return true; }
+
   StatusOr<MethodOutput> Run(const MethodContext& c) const override {
     MethodOutput out;
-    out.inputs = c.statements;
-    out.counts = c.statement_counts;
     SILMOCAP_ASSIGN_OR_RETURN(
-        out.solved, Lift3dSequence(c.frames2d, c.keyframe_indices, out.inputs, c.config.solver));
+        out.solved, SolveSequence3d(c.sequence, c.keyframe_indices, UserInputs{}, c.config.solver));
     return out;
   }
 };

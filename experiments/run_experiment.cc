@@ -36,7 +36,7 @@ StatusOr<std::vector<ScoredMethod>> RunAndScoreMethods(const MethodContext& cont
     StatusOr<MethodOutput> output = method->Run(context);
     if (!output.ok()) return output.status().WithContext("method " + m.name);
     m.output = std::move(output).value();
-    m.method_ms = MsSince(start);
+    m.method_ms = MsSince(start) + (method->uses_sequence() ? context.sequence.time_ms : 0.0);
     scored.push_back(std::move(m));
   }
   MetricsOptions metrics;
@@ -113,6 +113,9 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
     }
   }
 
+  // The sequence solver's tracking, once for the methods that use it.
+  SILMOCAP_ASSIGN_OR_RETURN(const SequenceTrack sequence,
+                            TrackSequence(pass.observations, config.solver, render.fps));
   const MethodContext context{config,
                               truth,
                               render.body,
@@ -121,7 +124,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                               key_frames,
                               statements,
                               statement_counts,
-                              user};
+                              user,
+                              sequence};
   SILMOCAP_ASSIGN_OR_RETURN(const std::vector<ScoredMethod> methods,
                             RunAndScoreMethods(context, pass.mask_scores));
 

@@ -15,6 +15,7 @@
 #include "core/user_inputs.h"
 #include "eval/simulated_user.h"
 #include "experiments/config.h"
+#include "solver/sequence_solver.h"
 #include "solver/solve_pipeline.h"
 
 namespace silmocap {
@@ -32,6 +33,9 @@ struct MethodContext {
   const UserInputs& statements;
   const InputCounts& statement_counts;
   const SimulatedUserOptions& user;
+  // The sequence solver's tracked clip (solver/sequence_solver.h), shared by the methods that
+  // use it.
+  const SequenceTrack& sequence;
 };
 
 // What a method returns: one SolvedFrame per frame of the clip, in order, and the inputs it took.
@@ -49,6 +53,8 @@ class RunMethod {
   // True when the method's 2D input is the shared automatic 2D pass (its time counts as the
   // method's solver time and its silhouettes are scored); false for the manual baseline.
   virtual bool uses_2d_pass() const { return true; }
+  // True when the method runs on the sequence solver's track (whose time it counts too).
+  virtual bool uses_sequence() const { return false; }
   virtual StatusOr<MethodOutput> Run(const MethodContext& context) const = 0;
 };
 
@@ -56,10 +62,12 @@ class RunMethod {
 std::vector<std::unique_ptr<RunMethod>> MakeRunMethods();
 
 // The method whose outputs (poses.jsonl, motion.bvh, overlays) are the run's own, at the top of
-// its folder.
+// its folder, and whose inputs over the baseline's are the run's input_ratio.
 inline constexpr std::string_view kPrimaryMethod = "ours";
 
 // The methods (experiments/method_*.cc).
+std::unique_ptr<RunMethod> MakePaperAutoMethod();
+std::unique_ptr<RunMethod> MakePaperMethod();
 std::unique_ptr<RunMethod> MakeOursAutoMethod();
 std::unique_ptr<RunMethod> MakeOursMethod();
 std::unique_ptr<RunMethod> MakeTaylorMethod();

@@ -109,6 +109,9 @@ Json SummaryJson(const RunRecord& run, const std::string& config_hash) {
   summary["keyframes"] = static_cast<int>(run.key_frames.size());
   summary["keyframe_list"] = run.key_frames;
   summary["input_ratio"] = NumberOrNull(RunInputRatio(run.methods));
+  // The paper's per-frame method with its simulated user, over the same baseline: the figure the
+  // paper reports as 12-21%.
+  summary["paper_input_ratio"] = NumberOrNull(MethodInputRatio(run.methods, "paper"));
   if (config.paper.ours || config.paper.taylor) {
     Json paper;
     if (config.paper.ours) paper["ours"] = *config.paper.ours;
@@ -128,11 +131,15 @@ Json SummaryJson(const RunRecord& run, const std::string& config_hash) {
 
 }  // namespace
 
-double RunInputRatio(const std::vector<ScoredMethod>& methods) {
-  const ScoredMethod* primary = FindMethod(methods, kPrimaryMethod);
+double MethodInputRatio(const std::vector<ScoredMethod>& methods, std::string_view name) {
+  const ScoredMethod* primary = FindMethod(methods, name);
   const ScoredMethod* baseline = FindMethod(methods, kBaselineMethod);
   if (primary == nullptr || baseline == nullptr || baseline->output.counts.total <= 0) return NAN;
   return static_cast<double>(primary->output.counts.total) / baseline->output.counts.total;
+}
+
+double RunInputRatio(const std::vector<ScoredMethod>& methods) {
+  return MethodInputRatio(methods, kPrimaryMethod);
 }
 
 Status WriteRunOutputs(const RunRecord& run, const std::string& out_dir) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/status.h"
@@ -37,6 +38,8 @@ struct RunRecord {
 
 // The run's input ratio: the primary method's inputs / the baseline's (NaN when unknown).
 double RunInputRatio(const std::vector<ScoredMethod>& methods);
+// Method `name`'s inputs / the baseline's (NaN when either is missing or the baseline took none).
+double MethodInputRatio(const std::vector<ScoredMethod>& methods, std::string_view name);
 
 // Writes every file above into `out_dir` (which exists).
 Status WriteRunOutputs(const RunRecord& run, const std::string& out_dir);

@@ -15,6 +15,7 @@ StatusOr<Scored2dPass> RunScored2dPass(const RenderedSequence& render,
   SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> source,
                             FrameSource::Open(render.FramesDir()));
   Scored2dPass pass;
+  SequenceRecorder recorder(solver);
   Status observer_status;
   std::unique_ptr<Progress> bar;
   if (show_progress) bar = std::make_unique<Progress>(progress_label, render.frames);
@@ -24,7 +25,9 @@ StatusOr<Scored2dPass> RunScored2dPass(const RenderedSequence& render,
       [&bar](int done) {
         if (bar) bar->Update(done);
       },
-      [&](int frame, const ImageGray8& silhouette, const Frame2d&) {
+      [&](int frame, const ImageRgb8& image, const ImageGray8& silhouette, const Frame2d& fit) {
+        if (!observer_status.ok()) return;
+        observer_status = recorder.Add(frame, image, silhouette, fit);
         if (!observer_status.ok()) return;
         StatusOr<ImageGray8> mask = ReadImageGray(render.MaskPath(frame));
         if (!mask.ok()) {
@@ -47,6 +50,7 @@ StatusOr<Scored2dPass> RunScored2dPass(const RenderedSequence& render,
   if (!frames.ok()) return frames.status();
   SILMOCAP_RETURN_IF_ERROR(observer_status);
   pass.frames = std::move(frames).value();
+  pass.observations = recorder.Take();
   if (static_cast<int>(pass.frames.size()) != render.frames) {
     return DataLoss("render {}: {} frames but sequence.json says {}",
                     render.dir,

@@ -1,6 +1,7 @@
 // The 2D pass of a run: the solver's background, silhouette and 2D fit over a rendered clip
 // (Solve2dSequence), scoring each silhouette against the renderer's true mask as it streams by,
-// so that no mask sequence is ever held in memory.
+// so that no mask sequence is ever held in memory, and recording what the sequence solver needs
+// of each frame (a few kilobytes).
 #pragma once
 
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "core/status.h"
 #include "eval/metrics.h"
+#include "solver/sequence_solver.h"
 #include "solver/solve_pipeline.h"
 #include "synth/sequence_file.h"
 
@@ -16,6 +18,8 @@ namespace silmocap {
 struct Scored2dPass {
   std::vector<Frame2d> frames;          // one per rendered frame, in order
   std::vector<MaskScores> mask_scores;  // the silhouette of each frame against the true mask
+  // What the sequence solver keeps of each frame (solver/sequence_solver.h SequenceRecorder).
+  std::vector<SequenceObservation> observations;
 };
 
 // Errors: those of the 2D pass, an unreadable true mask, or a frame count that differs from the

@@ -1,5 +1,6 @@
-// `silmocap solve INPUT --out DIR ...`: the paper's method on a video or a folder of frames. Only
-// flag parsing lives here; the solve is solver/solve_video.h.
+// `silmocap solve INPUT --out DIR ...`: 3D motion from a video or a folder of frames, by the
+// sequence solver (default) or, with `--preset paper`, the paper's per-frame method. Only flag
+// parsing lives here; the solve is solver/solve_video.h.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -22,6 +23,7 @@ struct SolveArgs {
   std::string keyframes;
   std::string performer;
   std::string fps;
+  std::string preset;
   std::vector<std::string> sets;
   bool no_overlays = false;
 };
@@ -37,6 +39,13 @@ Status RunSolve(SolveArgs& args) {
     SILMOCAP_RETURN_IF_ERROR(SolverOptionsTable()
                                  .Set(&o.solver, "solver.performer.follow", args.performer)
                                  .WithContext("--performer " + args.performer));
+  }
+  // A preset first, so that --set can still change what it set.
+  if (args.preset == "paper") {
+    o.solver.sequence.enabled = false;
+  } else if (!args.preset.empty() && args.preset != "sequence") {
+    return InvalidArgument("--preset {}: expected 'sequence' (the default) or 'paper'",
+                           args.preset);
   }
   // Solver keys may be given with or without their "solver." prefix (fit2d.angle_divisions=8).
   SILMOCAP_RETURN_IF_ERROR(ApplySetFlags(SolverOptionsTable(), args.sets, &o.solver, "solver."));
@@ -74,8 +83,8 @@ Status RunSolve(SolveArgs& args) {
 
 void AddSolveCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<SolveArgs>();
-  auto* cmd = app.add_subcommand(
-      "solve", "3D motion from a single-view video or a folder of frames (the paper's method)");
+  auto* cmd =
+      app.add_subcommand("solve", "3D motion from a single-view video or a folder of frames");
   cmd->add_option("input", args->options.input, "video file or folder of frames")->required();
   cmd->add_option("--out", args->options.out_dir, "output directory")->required();
   cmd->add_option(
@@ -89,6 +98,10 @@ void AddSolveCommand(CLI::App& app, int* exit_code) {
   cmd->add_option(
       "--set", args->sets, "solver option key=value (repeatable), e.g. fit2d.angle_divisions=8");
   cmd->add_flag("--no-overlays", args->no_overlays, "skip overlays/ and contact_sheet.png");
+  cmd->add_option("--preset",
+                  args->preset,
+                  "sequence (default: tracking, inferred orientation and depth signs) | paper "
+                  "(the paper's per-frame method; = --set sequence.enabled=false)");
   cmd->add_option("--fps", args->fps, "BVH frame rate (default: the video's, 25 for a folder)");
   cmd->callback([args, exit_code]() {
     Status s = RunSolve(*args);

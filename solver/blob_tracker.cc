@@ -21,6 +21,11 @@ constexpr double kMaxFragmentGrowth = 1.5;
 // who left long ago, predicted into a walker must not stop the walker's track.
 constexpr int kMergeMinHits = 5;
 constexpr int kMergeRecentFrames = 5;
+// ... and only when that track is person-sized beside the blob: its last box at least this
+// fraction of the blob's height. A background ghost a walker passes over (a patch the
+// background warm-up never saw free, 40 px tall beside a 153 px walker in the solve e2e render)
+// is not a second person, and the walker's silhouette with it is still the walker's.
+constexpr double kMergeMinRelativeHeight = 0.5;
 
 double Iou(const BoundingBox& a, const BoundingBox& b) {
   const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
@@ -217,7 +222,8 @@ std::vector<bool> MergedTracks(const std::vector<Track>& tracks,
     const BoundingBox& main = components[a.parts[ti][0]].box;
     for (int ui = 0; ui < static_cast<int>(tracks.size()); ++ui) {
       const Track& u = tracks[ui];
-      if (!a.parts[ui].empty() || u.hits < kMergeMinHits || u.missed >= kMergeRecentFrames) {
+      if (!a.parts[ui].empty() || u.hits < kMergeMinHits || u.missed >= kMergeRecentFrames ||
+          u.box.height < kMergeMinRelativeHeight * main.height) {
         continue;
       }
       if (u.pred_x >= main.x && u.pred_x < main.x + main.width && u.pred_y >= main.y &&

@@ -17,6 +17,8 @@
 #include "solver/angle_search.h"
 #include "solver/contour_analysis.h"
 #include "solver/model_drawer.h"
+#include "solver/model_scorer.h"
+#include "solver/normalized_silhouette.h"
 #include "solver/similarity.h"
 
 namespace silmocap {
@@ -37,132 +39,6 @@ double LateralFactor(double width_ratio, double depth_ratio) {
   const double d2 = depth_ratio * depth_ratio;
   const double c2 = (width_ratio * width_ratio - d2) / (1.0 - d2);
   return std::sqrt(std::clamp(c2, 0.0, 1.0));
-}
-
-ModelRect SegmentRect(const Pose2d& pose, const BodyDimensions& body, double s, Segment seg) {
-  ModelRect r;
-  r.a = pose.joints_px[Index(ProximalJoint(seg))];
-  r.b = pose.joints_px[Index(DistalJoint(seg))];
-  r.width_px = body.diameter(seg) * s;
-  if (seg == Segment::kTorso && pose.torso_width_ratio >= 0.0) r.width_px *= pose.torso_width_ratio;
-  return r;
-}
-
-// Scores hypotheses against the normalised silhouette. The parts already fitted ("static") are
-// drawn once into `static_model_` with per-row counts cached; a hypothesis only redraws the
-// moving segments on their own rows, and S of the full model follows from the cached totals
-// (Sec. 3.3.1's S over the whole silhouette, not a cropped fragment: see FitPose2d).
-class Scorer {
- public:
-  Scorer(const BitMask& silhouette, bool bitpacked)
-      : sil_(silhouette),
-        bitpacked_(bitpacked),
-        static_model_(silhouette.width, silhouette.height),
-        row_counts_(silhouette.height),
-        row_buf_(silhouette.words_per_row) {
-    if (!bitpacked_) {
-      sil8_ = UnpackMask(silhouette);
-      canvas8_ = ImageGray8(silhouette.width, silhouette.height);
-    }
-    SetStatic({});
-  }
-
-  // Algorithm 1/6 take "the fragment of the human silhouette that contains the body segments to
-  // be searched": restricts the silhouette to the union of `region` (empty = whole silhouette).
-  // Re-establishes the static counts.
-  void SetFragment(const std::vector<ModelRect>& region) {
-    if (region.empty()) {
-      active_ = &sil_;
-    } else {
-      BitMask roi(sil_.width, sil_.height);
-      for (const ModelRect& r : region) DrawRect(r, &roi);
-      fragment_ = sil_;
-      for (size_t i = 0; i < fragment_.words.size(); ++i) fragment_.words[i] &= roi.words[i];
-      active_ = &fragment_;
-    }
-    if (!bitpacked_) sil8_ = UnpackMask(*active_);
-    SetStatic(static_rects_);
-  }
-
-  void SetStatic(const std::vector<ModelRect>& rects) {
-    static_rects_ = rects;
-    static_model_.Clear();
-    for (const ModelRect& r : rects) DrawRect(r, &static_model_);
-    total_ = OverlapCounts{};
-    for (int y = 0; y < sil_.height; ++y) {
-      row_counts_[y] = CountRow(active_->row(y), static_model_.row(y), sil_.words_per_row);
-      total_ += row_counts_[y];
-    }
-  }
-
-  double Score(const std::vector<ModelRect>& moving) {
-    ++evaluations_;
-    if (!bitpacked_) return ScorePlain(moving);
-    int y0 = sil_.height, y1 = 0;
-    prepared_.clear();
-    for (const ModelRect& r : moving) {
-      const PreparedRect pr = Prepare(r);
-      if (!pr.valid || pr.y0 >= pr.y1) continue;
-      prepared_.push_back(pr);
-      y0 = std::min(y0, pr.y0);
-      y1 = std::max(y1, pr.y1);
-    }
-    y0 = std::max(y0, 0);
-    y1 = std::min(y1, sil_.height);
-    OverlapCounts c = total_;
-    const int words = sil_.words_per_row;
-    for (int y = y0; y < y1; ++y) {
-      std::copy(static_model_.row(y), static_model_.row(y) + words, row_buf_.begin());
-      for (const PreparedRect& r : prepared_) DrawRectRow(r, y, sil_.width, row_buf_.data());
-      c -= row_counts_[y];
-      c += CountRow(active_->row(y), row_buf_.data(), words);
-    }
-    return SimilarityFromCounts(c);
-  }
-
-  int evaluations() const { return evaluations_; }
-
- private:
-  // The plain reference: redraw everything into bytes, count every pixel.
-  double ScorePlain(const std::vector<ModelRect>& moving) {
-    std::fill(canvas8_.pixels.begin(), canvas8_.pixels.end(), 0);
-    for (const ModelRect& r : static_rects_) DrawRect(r, &canvas8_);
-    for (const ModelRect& r : moving) DrawRect(r, &canvas8_);
-    return Similarity8(sil8_, canvas8_);
-  }
-
-  const BitMask& sil_;
-  BitMask fragment_;
-  const BitMask* active_ = &sil_;
-  bool bitpacked_;
-  BitMask static_model_;
-  std::vector<OverlapCounts> row_counts_;
-  OverlapCounts total_;
-  std::vector<uint64_t> row_buf_;
-  std::vector<ModelRect> static_rects_;
-  std::vector<PreparedRect> prepared_;
-  ImageGray8 sil8_, canvas8_;
-  int evaluations_ = 0;
-};
-
-struct Bbox {
-  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive
-  bool empty() const { return x1 < x0; }
-};
-
-Bbox MaskBbox(const ImageGray8& mask) {
-  Bbox b{mask.width, mask.height, -1, -1};
-  for (int y = 0; y < mask.height; ++y) {
-    const uint8_t* row = &mask.pixels[static_cast<size_t>(y) * mask.width];
-    for (int x = 0; x < mask.width; ++x) {
-      if (row[x] == 0) continue;
-      b.x0 = std::min(b.x0, x);
-      b.x1 = std::max(b.x1, x);
-      b.y0 = std::min(b.y0, y);
-      b.y1 = std::max(b.y1, y);
-    }
-  }
-  return b;
 }
 
 // The fit's working state in normalised pixels.
@@ -263,7 +139,7 @@ class Fitter {
 
   const BitMask& sil_;
   const Fit2dOptions& options_;
-  Scorer scorer_;
+  ModelScorer scorer_;
   double top_y_px_;   // the silhouette's top row (normalised pixels)
   double height_px_;  // the silhouette's height (normalised pixels)
   BodyDimensions body_;
@@ -713,53 +589,13 @@ StatusOr<Pose2d> FitPose2d(const ImageGray8& mask,
                            const Fit2dOptions& options,
                            Fit2dSummary* summary) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
-  if (mask.width <= 0 || mask.height <= 0 ||
-      mask.pixels.size() != static_cast<size_t>(mask.width) * mask.height) {
-    return InvalidArgument("fit2d: mask of {}x{} with {} bytes: not a valid image",
-                           mask.width,
-                           mask.height,
-                           mask.pixels.size());
-  }
-  const Bbox box = MaskBbox(mask);
-  if (box.empty()) return FailedPrecondition("fit2d: no performer (empty silhouette mask)");
-
-  // Normalisation (Sec. 4: "we normalize the silhouette to a fixed size"): crop to the bounding
-  // box, scale (aspect kept) so its height is normalized_height_px, pad on every side so model
-  // parts that stick out of the silhouette are counted (negative error n). Nearest-neighbour
-  // sampling at the normalised pixel centres.
-  const int h_n = options.normalized_height_px;
-  const double box_h = box.y1 - box.y0 + 1.0;
-  const double box_w = box.x1 - box.x0 + 1.0;
-  const double k = h_n / box_h;  // normalised pixels per image pixel
-  // The method assumes an upright performer (Sec. 3.3); a silhouette many times wider than tall
-  // is not one, and would make the normalised canvas huge.
-  if (box_w > 8.0 * box_h) {
-    return FailedPrecondition(
-        "fit2d: silhouette bounding box {}x{} px is more than 8 times wider than tall: not an "
-        "upright performer",
-        box.x1 - box.x0 + 1,
-        box.y1 - box.y0 + 1);
-  }
-  const int pad = static_cast<int>(std::ceil(0.25 * h_n));
-  const int w_n = static_cast<int>(std::ceil(box_w * k)) + 2 * pad;
-  BitMask sil(w_n, h_n + 2 * pad);
-  for (int v = pad; v < pad + h_n; ++v) {
-    const int y = std::min(box.y1, box.y0 + static_cast<int>((v - pad + 0.5) / k));
-    const uint8_t* row = &mask.pixels[static_cast<size_t>(y) * mask.width];
-    for (int u = pad; u < w_n - pad; ++u) {
-      const int x = std::min(box.x1, box.x0 + static_cast<int>((u - pad + 0.5) / k));
-      if (row[x] != 0) sil.Set(u, v);
-    }
-  }
-
-  Fitter fitter(sil, options, pad, h_n);
+  SILMOCAP_ASSIGN_OR_RETURN(const NormalizedSilhouette n,
+                            NormalizeSilhouette(mask, options.normalized_height_px));
+  Fitter fitter(n.mask, options, n.pad, n.height_px);
   Pose2d p = fitter.Run(summary);
-
   // Back to image coordinates (continuous, pixel centres at +0.5 as in core/camera.h).
-  for (glm::dvec2& j : p.joints_px) {
-    j = glm::dvec2(box.x0, box.y0) + (j - glm::dvec2(pad, pad)) / k;
-  }
-  p.height_px = box_h;
+  for (glm::dvec2& j : p.joints_px) j = n.ToImage(j);
+  p.height_px = n.box_height_px;
   return p;
 }
 

@@ -99,7 +99,7 @@ StatusOr<std::vector<Frame2d>> Solve2dSequence(FrameSource& source,
     }
     result.time_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (observer) observer(index, s.performer_found ? s.mask : empty_mask, result);
+    if (observer) observer(index, frame, s.performer_found ? s.mask : empty_mask, result);
     out.push_back(result);
     if (progress) progress(index + 1);
   }

@@ -21,6 +21,7 @@
 #include "solver/keyframes.h"
 #include "solver/lift3d.h"
 #include "solver/performer.h"
+#include "solver/sequence_solver.h"
 #include "solver/silhouette.h"
 
 namespace silmocap {
@@ -39,6 +40,8 @@ struct SolverOptions {
   // by `silmocap solve`, not by Solve2dSequence).
   TrackerOptions tracking;
   PerformerOptions performer;
+  // The sequence solver (solver/sequence_solver.h): tracking, orientation, sides, depth signs.
+  SequenceOptions sequence;
   // Checks every field against SolverOptionsTable() ("solver.<stage>.<key> = ...").
   Status Validate() const;
 };
@@ -68,11 +71,12 @@ Status FitFrameSilhouette(const ImageGray8& mask,
                           Frame2d* result);
 
 using ProgressCallback = std::function<void(int frames_done)>;
-// Called once per frame of the 2D pass with the frame index, the performer's silhouette (0/255,
-// all 0 without a performer) and the frame's 2D result; the silhouette is only valid during the
-// call (the evaluation harness scores it against the true mask without storing it).
-using FrameObserver =
-    std::function<void(int frame, const ImageGray8& silhouette, const Frame2d& result)>;
+// Called once per frame of the 2D pass with the frame index, the frame's image, the performer's
+// silhouette (0/255, all 0 without a performer) and the frame's 2D result; image and silhouette
+// are only valid during the call (the evaluation harness scores the silhouette against the true
+// mask, and the sequence solver keeps a few kilobytes of each, without storing them).
+using FrameObserver = std::function<void(
+    int frame, const ImageRgb8& image, const ImageGray8& silhouette, const Frame2d& result)>;
 
 // Streams every frame of `source` through background estimation, silhouette extraction and the
 // 2D fit. Memory: O(warm-up frames + one frame) images, plus the small per-frame 2D results.

@@ -76,13 +76,36 @@ StatusOr<VideoSolveSummary> SolveVideo(
   summary.fps = ResolveFps(options);
   summary.user_inputs = inputs.CountInputs();
 
+  // The sequence solver (solver/sequence_solver.h) is the default; solver.sequence.enabled =
+  // false (`--preset paper`) lifts the key frames alone and interpolates, as the paper does.
+  // With `performer: all` every performer is solved the paper's way (no user inputs to correct
+  // it, and one recording per performer would hold every track's silhouettes).
+  const bool sequence = options.solver.sequence.enabled && !summary.all_performers;
+  SequenceRecorder recorder(options.solver);
+  Status record_status = Status::Ok();
+  FrameObserver observer;
+  if (sequence) {
+    observer = [&](int frame, const ImageRgb8& image, const ImageGray8& mask, const Frame2d& r) {
+      if (record_status.ok()) record_status = recorder.Add(frame, image, mask, r);
+    };
+  }
   // The user's orientation statements are the 2D fit's prior (Fit2dOptions::orientation_prior).
   SILMOCAP_ASSIGN_OR_RETURN(const TrackedSolve2d tracked,
-                            SolveTracked2d(*source, options.solver, progress, &inputs));
+                            SolveTracked2d(*source, options.solver, progress, &inputs, observer));
+  SILMOCAP_RETURN_IF_ERROR(record_status);
   summary.input_notes = source->notes();
   summary.frames = static_cast<int>(tracked.track_frames.size());
   summary.performers = static_cast<int>(tracked.performers.size());
   summary.switches = tracked.switches;
+  // Inputs for frames the input does not have are an error before anything is written.
+  for (const KeyframeInput& e : inputs.entries()) {
+    if (e.frame < 0 || e.frame >= summary.frames) {
+      return OutOfRange("{}: an entry for frame {} is outside the input (frames 0..{})",
+                        options.inputs_file,
+                        e.frame,
+                        summary.frames - 1);
+    }
+  }
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
   if (ec) return Internal("{}: cannot create directory ({})", options.out_dir, ec.message());
@@ -97,8 +120,17 @@ StatusOr<VideoSolveSummary> SolveVideo(
     SILMOCAP_ASSIGN_OR_RETURN(
         summary.keyframes,
         KeyframesWithUserJoints(frames, options.keyframes, inputs, options.inputs_file));
-    SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> solved,
-                              Lift3dSequence(frames, summary.keyframes, inputs, options.solver));
+    std::vector<SolvedFrame> solved;
+    if (sequence) {
+      SILMOCAP_ASSIGN_OR_RETURN(const SequenceTrack track,
+                                TrackSequence(recorder.Take(), options.solver, summary.fps));
+      // One Frame2d per input frame here, so frame numbers are indices into the track.
+      SILMOCAP_ASSIGN_OR_RETURN(solved,
+                                SolveSequence3d(track, summary.keyframes, inputs, options.solver));
+    } else {
+      SILMOCAP_ASSIGN_OR_RETURN(solved,
+                                Lift3dSequence(frames, summary.keyframes, inputs, options.solver));
+    }
     SILMOCAP_RETURN_IF_ERROR(WriteSolveOutputs(*source,
                                                frames,
                                                solved,
@@ -122,6 +154,7 @@ StatusOr<VideoSolveSummary> SolveVideo(
   j["user_inputs"] = summary.user_inputs;
   j["fps"] = summary.fps;
   j["frames"] = summary.frames;
+  j["solver"] = sequence ? "sequence" : "paper";
   if (!summary.all_performers) {
     j["no_performer_frames"] = summary.no_performer_frames;
     j["keyframes"] = summary.keyframes;

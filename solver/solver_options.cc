@@ -15,6 +15,7 @@ const OptionTable<SolverOptions>& SolverOptionsTable() {
     t->Nest(&O::lift3d, Lift3dOptionsTable());
     t->Nest(&O::tracking, TrackerOptionsTable());
     t->Nest(&O::performer, PerformerOptionsTable());
+    t->Nest(&O::sequence, SequenceOptionsTable());
     t->Enum("interpolation",
             &O::interpolation,
             ParseInterpolationMode,

@@ -100,6 +100,7 @@ Status FitPass(FrameSource& source,
                int frames,
                const ProgressCallback& progress,
                const UserInputs* inputs,
+               const FrameObserver& observer,
                TrackedSolve2d* out) {
   SILMOCAP_ASSIGN_OR_RETURN(
       auto fe,
@@ -125,6 +126,7 @@ Status FitPass(FrameSource& source,
       result.frame = index;
       const int id = followed[p][index];
       const TrackObservation* o = id > 0 ? fe->Find(id) : nullptr;
+      ImageGray8 mask;
       if (o == nullptr || (o->merged && options.performer.skip_merged)) {
         result.status = FrameStatus::kNoPerformer;
         if (o != nullptr) ++performer.merged_frames;
@@ -132,13 +134,18 @@ Status FitPass(FrameSource& source,
         result.track_id = id;
         result.box = o->box;
         result.silhouette_area_px = o->area_px;
+        mask = fe->Mask(id);
         // User inputs describe one performer: no prior for `all`.
         SILMOCAP_RETURN_IF_ERROR(
-            FitFrameSilhouette(fe->Mask(id), index, options, all ? nullptr : inputs, &result)
+            FitFrameSilhouette(mask, index, options, all ? nullptr : inputs, &result)
                 .WithContext(fmt::format("{} frame {} track {}", source.description(), index, id)));
         if (result.status != FrameStatus::kOk) result.track_id = 0;
       }
       result.time_ms = front_ms + MsSince(fit_start);
+      if (observer && !all) {
+        if (mask.empty()) mask = ImageGray8(fe->frame().width, fe->frame().height, 0);
+        observer(index, fe->frame(), mask, result);
+      }
       performer.frames.push_back(std::move(result));
     }
     if (progress) progress(frames + index + 1);
@@ -151,7 +158,8 @@ Status FitPass(FrameSource& source,
 StatusOr<TrackedSolve2d> SolveTracked2d(FrameSource& source,
                                         const SolverOptions& options,
                                         const ProgressCallback& progress,
-                                        const UserInputs* inputs) {
+                                        const UserInputs* inputs,
+                                        const FrameObserver& observer) {
   SILMOCAP_RETURN_IF_ERROR(options.Validate());
   SILMOCAP_ASSIGN_OR_RETURN(TrackingPass pass, RunTrackingPass(source, options, progress));
   const int n = static_cast<int>(pass.frames.size());
@@ -161,7 +169,7 @@ StatusOr<TrackedSolve2d> SolveTracked2d(FrameSource& source,
   out.track_frames = std::move(pass.frames);
   std::vector<std::vector<int>> followed;
   SILMOCAP_RETURN_IF_ERROR(ChoosePerformers(options, pass.pixel_track, n, &out, &followed));
-  SILMOCAP_RETURN_IF_ERROR(FitPass(source, options, followed, n, progress, inputs, &out));
+  SILMOCAP_RETURN_IF_ERROR(FitPass(source, options, followed, n, progress, inputs, observer, &out));
   return out;
 }
 

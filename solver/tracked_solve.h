@@ -43,11 +43,13 @@ struct TrackedSolve2d {
 // The two passes above. `progress` is called with the frames done over both passes (2 x the
 // frame count at the end). `inputs` (may be null) give the orientation prior per frame
 // (auto / ID / X,Y only). Errors: those of the source and the stages; an input without frames;
-// a performer ID or pixel that matches no track.
+// a performer ID or pixel that matches no track. `observer` (auto / ID / X,Y only) sees each
+// frame of pass 2 with the followed performer's silhouette (all 0 where none is followed).
 StatusOr<TrackedSolve2d> SolveTracked2d(FrameSource& source,
                                         const SolverOptions& options,
                                         const ProgressCallback& progress = {},
-                                        const UserInputs* inputs = nullptr);
+                                        const UserInputs* inputs = nullptr,
+                                        const FrameObserver& observer = {});
 
 // DIR/tracks.jsonl: one line per input frame, {"frame", "followed" (track id or null),
 // "tracks": [{"id", "box": [x, y, w, h], "area_px", "merged" (only when true)}]}. Written

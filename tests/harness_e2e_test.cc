@@ -125,9 +125,9 @@ TEST(HarnessRun, ShortClipGivesSaneKeyFrameNumbers) {
   // The bound on key frames for ours with the simulated user: below 15 degrees.
   EXPECT_LT(s->Get("methods.ours.keyframes.mpjae_deg.mean"), 15.0);
   // The Taylor-style baseline with 2 px click noise stays above 5 degrees (7.8 degrees here,
-  // 9.1 on paper_walk's key frames): with exact clicks it is still at 6.1 degrees here under the
-  // 0.95 direction rule, because a segment less than 5% foreshortened (up to 18 degrees out of
-  // the image plane) gets no direction, so its depth sign is unknown. Asserted instead: the
+  // 9.1 on paper_walk's key frames under the old 0.95 direction rule): a segment that gets no
+  // direction has an unknown depth sign, and Eq. (5) is at its most sensitive near the image
+  // plane. Asserted instead: the
   // manual baseline is more accurate than our automatic 2D joints without corrections, and with
   // exact clicks and a direction for every segment more than 1% foreshortened it is below 5
   // degrees (TaylorBaselineWithExactClicksIsBelowFiveDegrees). (Ours with corrections can beat
@@ -138,8 +138,23 @@ TEST(HarnessRun, ShortClipGivesSaneKeyFrameNumbers) {
   EXPECT_GE(s->Get("methods.taylor.inputs"), 14 * s->Get("keyframes"));
   EXPECT_NEAR(
       s->Get("input_ratio"), s->Get("methods.ours.inputs") / s->Get("methods.taylor.inputs"), 1e-9);
-  // ours_auto gives no joint corrections.
-  EXPECT_EQ(s->Get("methods.ours_auto.inputs_breakdown.joints"), 0);
+  EXPECT_NEAR(s->Get("paper_input_ratio"),
+              s->Get("methods.paper.inputs") / s->Get("methods.taylor.inputs"),
+              1e-9);
+  // ours_auto, the sequence solver, takes no input at all, and still beats the paper's
+  // per-frame method given the user's orientation and directions (paper_auto).
+  EXPECT_EQ(s->Get("methods.ours_auto.inputs"), 0);
+  EXPECT_GT(s->Get("methods.paper_auto.inputs"), 0);
+  EXPECT_LT(s->Get("methods.ours_auto.mpjae_deg.mean"),
+            s->Get("methods.paper_auto.mpjae_deg.mean"));
+  // The sequence metrics of every method are rates.
+  for (const char* m : {"paper_auto", "paper", "ours_auto", "ours", "taylor"}) {
+    for (const char* k : {"orientation_accuracy", "joint_limit_violation_rate", "lr_swap_rate"}) {
+      const double v = s->Get(std::string("methods.") + m + "." + k);
+      EXPECT_GE(v, 0.0) << m << "." << k;
+      EXPECT_LE(v, 1.0) << m << "." << k;
+    }
+  }
 }
 
 TEST(HarnessRun, TaylorBaselineWithExactClicksIsBelowFiveDegrees) {
@@ -171,10 +186,10 @@ TEST(HarnessRun, FramesWithoutAPerformerAreScoredAsMisses) {
 }
 
 TEST(HarnessRun, OrientationPriorAppliesTheUsersOrientation) {
-  // solver.fit2d.orientation_prior (on by default): the simulated user's orientation statements
-  // are applied to the 2D fits. On this profile clip the shoulders and hips then sit on the
-  // torso axis, as in the truth, so the user corrects fewer joints (measured: 51 -> 45); the
-  // statements themselves are the same.
+  // solver.fit2d.orientation_prior (on by default): the paper's simulated user's orientation
+  // statements are applied to the paper's 2D fits (the `paper` method). On this profile clip the
+  // shoulders and hips then sit on the torso axis, as in the truth, so the user corrects fewer
+  // joints (measured: 51 -> 45); the statements themselves are the same.
   ExperimentConfig without_prior = ShortWalk();
   ASSERT_TRUE(ApplyOverrides(&without_prior, {"solver.fit2d.orientation_prior=false"}).ok());
   const fs::path a = Scratch("prior_off");
@@ -183,12 +198,12 @@ TEST(HarnessRun, OrientationPriorAppliesTheUsersOrientation) {
   StatusOr<RunSummary> on = RunAndRead(ShortWalk(), b);
   ASSERT_TRUE(off.ok()) << off.status().message();
   ASSERT_TRUE(on.ok()) << on.status().message();
-  EXPECT_LT(on->Get("methods.ours.inputs_breakdown.joints"),
-            off->Get("methods.ours.inputs_breakdown.joints"));
-  EXPECT_EQ(on->Get("methods.ours.inputs_breakdown.orientation"),
-            off->Get("methods.ours.inputs_breakdown.orientation"));
-  EXPECT_EQ(on->Get("methods.ours.inputs_breakdown.directions"),
-            off->Get("methods.ours.inputs_breakdown.directions"));
+  EXPECT_LT(on->Get("methods.paper.inputs_breakdown.joints"),
+            off->Get("methods.paper.inputs_breakdown.joints"));
+  EXPECT_EQ(on->Get("methods.paper.inputs_breakdown.orientation"),
+            off->Get("methods.paper.inputs_breakdown.orientation"));
+  EXPECT_EQ(on->Get("methods.paper.inputs_breakdown.directions"),
+            off->Get("methods.paper.inputs_breakdown.directions"));
 }
 
 TEST(HarnessRun, TwoRunsAreIdenticalApartFromTimings) {

@@ -12,6 +12,7 @@
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/file_io.h"
 #include "core/frame_records.h"
@@ -87,8 +88,8 @@ TEST_F(SolveEndToEnd, VisibleJointsHaveMedian2dJointErrorBelowFivePercentOfHeigh
   SolverOptions options;
   options.background.warmup_frames = 40;
   int observed = 0;
-  StatusOr<std::vector<Frame2d>> frames =
-      Solve2dSequence(**source, options, {}, [&](int, const ImageGray8& mask, const Frame2d& f) {
+  StatusOr<std::vector<Frame2d>> frames = Solve2dSequence(
+      **source, options, {}, [&](int, const ImageRgb8&, const ImageGray8& mask, const Frame2d& f) {
         ++observed;
         if (f.status == FrameStatus::kOk) {
           EXPECT_FALSE(mask.empty());
@@ -182,7 +183,8 @@ TEST_F(SolveEndToEnd, VisibleJointsHaveMedian2dJointErrorBelowFivePercentOfHeigh
 }
 
 // The solve command's tracked 2D pass (solver/tracked_solve.h) on a one-person render follows
-// the walker on the frames the single-component pass fits, with the same silhouettes and fits.
+// the walker on the frames the single-component pass fits, with the same silhouettes and fits
+// where the walker is one component.
 TEST_F(SolveEndToEnd, TrackedPassFitsTheRenderedWalkerLikeTheSingleComponentPass) {
   ASSERT_TRUE(render_status_.ok()) << render_status_.message();
   SolverOptions options;
@@ -197,19 +199,28 @@ TEST_F(SolveEndToEnd, TrackedPassFitsTheRenderedWalkerLikeTheSingleComponentPass
   EXPECT_EQ(tracked->switches, 0);
   const std::vector<Frame2d>& frames = tracked->performers[0].frames;
   ASSERT_EQ(frames.size(), single->size());
-  int both = 0, single_ok = 0;
+  int both = 0, single_ok = 0, same = 0;
   for (size_t i = 0; i < frames.size(); ++i) {
     const Frame2d& a = (*single)[i];
     const Frame2d& b = frames[i];
     single_ok += a.status == FrameStatus::kOk ? 1 : 0;
     if (a.status != FrameStatus::kOk || b.status != FrameStatus::kOk) continue;
     ++both;
-    EXPECT_EQ(a.box.x, b.box.x) << i;
-    EXPECT_EQ(a.box.height, b.box.height) << i;
-    EXPECT_EQ(a.silhouette_area_px, b.silhouette_area_px) << i;
-    EXPECT_DOUBLE_EQ(a.pose.score, b.pose.score) << i;
+    // The tracked silhouette is the largest component plus the fragments the tracker joins to
+    // it (solver/blob_tracker.h): a superset of the single-component one, equal where the
+    // person is one component (all but a frame or two of the clothed render, where the trousers
+    // and the shirt can part).
+    EXPECT_LE(b.box.x, a.box.x) << i;
+    EXPECT_GE(b.box.x + b.box.width, a.box.x + a.box.width) << i;
+    EXPECT_GE(b.box.height, a.box.height) << i;
+    EXPECT_GE(b.silhouette_area_px, a.silhouette_area_px) << i;
+    if (a.silhouette_area_px == b.silhouette_area_px) {
+      ++same;
+      EXPECT_DOUBLE_EQ(a.pose.score, b.pose.score) << i;
+    }
   }
   EXPECT_GE(both, single_ok - 1);
+  EXPECT_GE(same, both - 2);
 }
 
 TEST_F(SolveEndToEnd, CliWritesOutputsAndResolvedOptions) {
@@ -284,6 +295,101 @@ TEST_F(SolveEndToEnd, CliMakesFramesWithUserJointsKeyFrames) {
   EXPECT_TRUE((*poses)[7].keyframe);  // not on the every:10 grid: added for the user's joint
   EXPECT_FALSE((*poses)[6].keyframe);
   EXPECT_NEAR((*poses)[7].joints2d[Index(Joint::kLeftWrist)].x, 100.0, 1e-9);
+}
+
+// poses.jsonl without the per-frame solver time (not part of determinism checks).
+std::string PosesWithoutTimes(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    nlohmann::json j = nlohmann::json::parse(line);
+    j.erase("time_ms");
+    out += j.dump() + "\n";
+  }
+  return out;
+}
+
+std::string FileText(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST_F(SolveEndToEnd, PresetPaperIsTheSequenceSolverSwitchedOff) {
+  ASSERT_TRUE(render_status_.ok()) << render_status_.message();
+  const std::string frames = (kTmp / "render" / "frames").string();
+  std::string log;
+  ASSERT_EQ(RunCli("solve " + frames + " --out " + (kTmp / "preset").string() +
+                       " --no-overlays --preset paper",
+                   &log),
+            0)
+      << log;
+  ASSERT_EQ(RunCli("solve " + frames + " --out " + (kTmp / "disabled").string() +
+                       " --no-overlays --set sequence.enabled=false",
+                   &log),
+            0)
+      << log;
+  ASSERT_EQ(
+      RunCli("solve " + frames + " --out " + (kTmp / "sequence").string() + " --no-overlays", &log),
+      0)
+      << log;
+  const std::string preset = PosesWithoutTimes(kTmp / "preset" / "poses.jsonl");
+  ASSERT_FALSE(preset.empty());
+  EXPECT_EQ(preset, PosesWithoutTimes(kTmp / "disabled" / "poses.jsonl"));
+  EXPECT_EQ(FileText(kTmp / "preset" / "motion.bvh"), FileText(kTmp / "disabled" / "motion.bvh"));
+  // The paper's pipeline interpolates between key frames; the sequence solver lifts every frame.
+  StatusOr<std::vector<SolvedFrame>> paper =
+      ReadPosesFile((kTmp / "preset" / "poses.jsonl").string());
+  StatusOr<std::vector<SolvedFrame>> seq =
+      ReadPosesFile((kTmp / "sequence" / "poses.jsonl").string());
+  ASSERT_TRUE(paper.ok() && seq.ok());
+  int interpolated = 0, seq_interpolated = 0;
+  for (const SolvedFrame& f : *paper) interpolated += f.status == FrameStatus::kInterpolated;
+  for (const SolvedFrame& f : *seq) seq_interpolated += f.status == FrameStatus::kInterpolated;
+  EXPECT_GT(interpolated, 0);
+  EXPECT_EQ(seq_interpolated, 0);
+  const nlohmann::json a = nlohmann::json::parse(FileText(kTmp / "preset" / "solve.json"));
+  const nlohmann::json b = nlohmann::json::parse(FileText(kTmp / "sequence" / "solve.json"));
+  EXPECT_EQ(a["solver"], "paper");
+  EXPECT_EQ(b["solver"], "sequence");
+  EXPECT_NE(
+      RunCli("solve " + frames + " --out " + (kTmp / "bad_preset").string() + " --preset fancy",
+             &log),
+      0);
+  EXPECT_NE(log.find("--preset fancy"), std::string::npos) << log;
+}
+
+TEST_F(SolveEndToEnd, InputsForMissingFramesOrUnknownSegmentsNameTheFileAndFrame) {
+  ASSERT_TRUE(render_status_.ok()) << render_status_.message();
+  const std::string frames = (kTmp / "render" / "frames").string();
+  struct Case {
+    const char* name;
+    const char* yaml;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {"orientation", "keyframes:\n  - frame: 999\n    orientation: left\n", "frame 999"},
+      {"direction",
+       "keyframes:\n  - frame: 500\n    directions: {left_upper_arm: toward}\n",
+       "frame 500"},
+      {"segment",
+       "keyframes:\n  - frame: 3\n    directions: {left_elbow_thing: toward}\n",
+       "left_elbow_thing"},
+  };
+  for (const Case& c : cases) {
+    const fs::path file = kTmp / (std::string("bad_") + c.name + ".yaml");
+    std::ofstream(file) << c.yaml;
+    const fs::path out = kTmp / (std::string("bad_out_") + c.name);
+    std::string log;
+    EXPECT_NE(RunCli("solve " + frames + " --out " + out.string() + " --no-overlays --inputs " +
+                         file.string(),
+                     &log),
+              0)
+        << c.name;
+    EXPECT_NE(log.find(file.string()), std::string::npos) << c.name << ": " << log;
+    EXPECT_NE(log.find(c.expect), std::string::npos) << c.name << ": " << log;
+    EXPECT_FALSE(fs::exists(out / "poses.jsonl")) << c.name;
+    EXPECT_FALSE(fs::exists(out / "tracks.jsonl")) << c.name;
+  }
 }
 
 }  // namespace

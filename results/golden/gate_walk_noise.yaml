@@ -5,4 +5,4 @@ render: {camera: orthographic, azimuth_deg: 90, background: data/backgrounds/alo
          size: 320x240, noise: 8.0, shadow: false, seed: 7}
 body: {height_m: 1.75, perturb: 0.0}
 keyframes: "every:5"
-user: {click_noise_px: 2.0, occlusion_tolerance: 0.1, foreshortening_threshold: 0.95, seed: 11}
+user: {click_noise_px: 2.0, occlusion_tolerance: 0.1, foreshortening_threshold: 0.99, seed: 11}
