@@ -5,6 +5,7 @@ silmocap_add_library(silmocap_experiments
     build_info.cc
     config.cc
     gate.cc
+    html_text.cc
     method_ours.cc
     method_ours_auto.cc
     method_taylor.cc
@@ -14,10 +15,17 @@ silmocap_add_library(silmocap_experiments
     run_experiment.cc
     run_methods.cc
     run_outputs.cc
+    run_report.cc
+    run_report_charts.cc
+    run_report_data.cc
+    run_report_keyframes.cc
+    run_report_viewer.cc
     scored_2d_pass.cc
+    skeleton_svg.cc
     subprocess.cc
     sweep.cc
     sweep_local.cc
+    svg_chart.cc
     taylor_baseline.cc
   DEPS silmocap_core silmocap_synth silmocap_solver silmocap_eval
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json

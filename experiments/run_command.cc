@@ -21,6 +21,7 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
     std::string cache;
     bool overlays = false;
     bool quiet = false;
+    bool no_report = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("config", args->config, "experiment config (YAML)")->required();
@@ -29,6 +30,7 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--cache", args->cache, "render cache folder (default results/cache)");
   cmd->add_flag("--overlays", args->overlays, "also write the solver's overlay images");
   cmd->add_flag("--quiet", args->quiet, "no progress bars");
+  cmd->add_flag("--no-report", args->no_report, "skip DIR/report.html and DIR/report_files/");
   cmd->callback([args, exit_code]() {
     StatusOr<ExperimentConfig> config = LoadConfigFile(args->config);
     Status s = config.ok() ? ApplyOverrides(&*config, args->sets) : config.status();
@@ -42,6 +44,7 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
     options.cache_dir = args->cache;
     options.write_overlays = args->overlays;
     options.show_progress = !args->quiet;
+    options.write_report = !args->no_report;
     StatusOr<RunResult> result = RunExperiment(*config, options);
     if (!result.ok()) {
       std::fprintf(stderr, "silmocap run: %s\n", result.status().message().c_str());
@@ -62,6 +65,12 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
                   m.keyframe_mpjae_deg_mean);
     }
     std::printf("  input ratio ours/taylor %.3f\n", result->input_ratio);
+    if (!result->report_page.empty()) {
+      std::printf("  report %s (%.2f s of the run's %.2f s)\n",
+                  result->report_page.c_str(),
+                  result->time_report_s,
+                  result->time_total_s);
+    }
     *exit_code = 0;
   });
 }

@@ -11,6 +11,7 @@
 #include "eval/simulated_user.h"
 #include "experiments/run_method.h"
 #include "experiments/run_outputs.h"
+#include "experiments/run_report.h"
 #include "experiments/scored_2d_pass.h"
 #include "solver/frame_source.h"
 #include "synth/sequence_file.h"
@@ -160,6 +161,14 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                               m.metrics.keyframes.mpjae_deg.mean});
   }
   result.input_ratio = RunInputRatio(methods);
+  // The report reads back the files just written, so that it shows what the folder holds.
+  if (options.write_report) {
+    SILMOCAP_ASSIGN_OR_RETURN(const RunReportSummary report,
+                              WriteRunReport({options.out_dir, result.render_dir, source}));
+    result.report_page = report.page;
+    result.time_report_s = report.time_s;
+  }
+  result.time_total_s = MsSince(start) / 1000.0;
   return result;
 }
 

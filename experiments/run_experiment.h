@@ -6,7 +6,8 @@
 //   ours       the simulated user including occluded-joint corrections (the paper's method),
 //   taylor     the Taylor-style manual baseline (experiments/taylor_baseline.h),
 // scores them against the ground truth and writes the files of experiments/run_outputs.h plus
-// the solver outputs of `ours` (poses.jsonl, motion.bvh, overlays on request) at the top of DIR.
+// the solver outputs of `ours` (poses.jsonl, motion.bvh, overlays on request) at the top of DIR,
+// and, on request, DIR/report.html, made from those files (experiments/run_report.h).
 #pragma once
 
 #include <string>
@@ -25,6 +26,8 @@ struct RunOptions {
   std::string source_dir;       // "" = the compiled-in source directory (git, data/ fallback)
   bool write_overlays = false;  // solver overlays of `ours` (slow; off for sweeps and tests)
   bool show_progress = true;    // progress bars on a terminal (stderr)
+  // DIR/report.html (experiments/run_report.h); `silmocap run` turns it on unless --no-report.
+  bool write_report = false;
   Status Validate() const;
 };
 
@@ -43,6 +46,9 @@ struct RunResult {
   int keyframes = 0;
   std::vector<MethodResult> methods;  // ours_auto, ours, taylor
   double input_ratio = 0.0;           // ours / taylor inputs
+  std::string report_page;            // DIR/report.html when written, else ""
+  double time_report_s = 0.0;         // writing it (not part of summary.json's time_total_s)
+  double time_total_s = 0.0;          // the whole run, the report included
 };
 
 StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptions& options);

@@ -285,7 +285,15 @@ StatusOr<SweepResult> RunSweep(const SweepSpec& spec, const SweepOptions& option
     t.plan = p;
     t.out_dir = p->run_dir + kTmpSuffix;
     t.log_path = (fs::path(options.out_dir) / "logs" / (p->hash + ".log")).string();
-    t.argv = {binary, "run", p->config_path, "--out", t.out_dir, "--quiet", "--cache", cache};
+    t.argv = {binary,
+              "run",
+              p->config_path,
+              "--out",
+              t.out_dir,
+              "--quiet",
+              "--no-report",  // one report per sweep point would be mostly copies of three.js
+              "--cache",
+              cache};
     fs::remove_all(t.out_dir, ec);  // a leftover from a killed sweep: redo the run from scratch
     tasks.push_back(std::move(t));
   }
