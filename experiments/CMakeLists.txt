@@ -6,6 +6,7 @@ silmocap_add_library(silmocap_experiments
     config.cc
     gate.cc
     html_text.cc
+    index_html.cc
     method_ours.cc
     method_ours_auto.cc
     method_taylor.cc

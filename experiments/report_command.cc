@@ -3,13 +3,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
+
 #include "experiments/commands.h"
+#include "experiments/index_html.h"
 #include "experiments/report.h"
 
 namespace silmocap {
 
 void AddReportCommand(CLI::App& app, int* exit_code) {
-  auto* cmd = app.add_subcommand("report", "Accuracy table (Markdown) from run folders");
+  auto* cmd = app.add_subcommand(
+      "report", "Accuracy table (Markdown) and index.html beside it from run folders");
   auto runs = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>("results/ACCURACY.md");
   cmd->add_option("runs", *runs, "run folders (made by `silmocap run`)")->required();
@@ -19,12 +23,16 @@ void AddReportCommand(CLI::App& app, int* exit_code) {
     for (const std::string& r : *runs) command += " " + r;
     command += " --out " + *out;
     Status s = WriteAccuracyTable(*runs, command, *out);
+    // index.html beside the table: the same runs, linking to their report.html pages.
+    const std::string index =
+        (std::filesystem::path(*out).parent_path() / "index.html").string();
+    if (s.ok()) s = WriteIndexPage({*runs, index, command});
     if (!s.ok()) {
       std::fprintf(stderr, "silmocap report: %s\n", s.message().c_str());
       *exit_code = 1;
       return;
     }
-    std::printf("report: %zu runs -> %s\n", runs->size(), out->c_str());
+    std::printf("report: %zu runs -> %s, %s\n", runs->size(), out->c_str(), index.c_str());
     *exit_code = 0;
   });
 }

@@ -1,7 +1,9 @@
 // report.html's errors over time: per-frame MPJAE and 2D error of every method, then the angle
 // error of each segment; key frames as dashed lines, the user's inputs as tick rows by kind.
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -72,7 +74,7 @@ double AngleDeg(const glm::dvec3& a, const glm::dvec3& b) {
   const double la = glm::length(a), lb = glm::length(b);
   if (!(la > 1e-9) || !(lb > 1e-9)) return NAN;
   const double c = std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0);
-  return std::acos(c) * 180.0 / M_PI;
+  return std::acos(c) * 180.0 / std::numbers::pi;
 }
 
 // The 3D angle error of one segment per frame (the per-segment terms of MPJAE, eval/metrics.cc):
