@@ -13,6 +13,7 @@ silmocap_add_library(silmocap_experiments
     render_cache.cc
     performer_audit.cc
     report.cc
+    review_html.cc
     run_experiment.cc
     run_methods.cc
     run_outputs.cc

@@ -12,6 +12,7 @@
 #include "experiments/build_info.h"
 #include "experiments/commands.h"
 #include "experiments/option_flags.h"
+#include "experiments/review_html.h"
 #include "solver/solve_video.h"
 
 namespace silmocap {
@@ -67,6 +68,8 @@ Status RunSolve(SolveArgs& args) {
       summary.keyframes.size(),
       summary.fit_ms_per_frame,
       o.out_dir.c_str());
+  SILMOCAP_RETURN_IF_ERROR(WriteReviewPage({o.out_dir, o.input, o.inputs_file}));
+  std::printf("silmocap solve: review %s/review.html\n", o.out_dir.c_str());
   return Status::Ok();
 }
 

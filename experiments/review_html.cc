@@ -1,0 +1,215 @@
+#include "experiments/review_html.h"
+
+#include <filesystem>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "core/file_io.h"
+#include "core/frame_records.h"
+#include "experiments/html_text.h"
+#include "experiments/run_report_sections.h"
+
+namespace silmocap {
+namespace fs = std::filesystem;
+namespace {
+
+// Status colours, shared by the strip and the captions' legend.
+std::string StatusColour(FrameStatus s) {
+  switch (s) {
+    case FrameStatus::kOk: return "#2ca02c";
+    case FrameStatus::kInterpolated: return "#bbbbbb";
+    case FrameStatus::kNoPerformer: return "#d62728";
+    case FrameStatus::kFailed: return "#111111";
+  }
+  return "#bbbbbb";
+}
+
+// One cell per frame coloured by status, a dark bar above the key frames; each cell links to the
+// frame's figure below.
+std::string StatusStripSvg(const std::vector<SolvedFrame>& frames) {
+  const double cell = std::max(1.0, std::min(8.0, 1000.0 / std::max<size_t>(1, frames.size())));
+  const double width = cell * static_cast<double>(frames.size());
+  std::string svg = fmt::format(
+      "<svg class=\"chart\" width=\"{0:.0f}\" height=\"40\" viewBox=\"0 0 {0:.0f} 40\">", width + 2);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const SolvedFrame& f = frames[i];
+    svg += fmt::format(
+        "<a href=\"#f{0}\"><rect x=\"{1:.1f}\" y=\"10\" width=\"{2:.2f}\" height=\"22\" "
+        "fill=\"{3}\"><title>frame {0}: {4}{5}</title></rect></a>",
+        f.frame,
+        cell * static_cast<double>(i),
+        std::max(0.5, cell - (cell > 3 ? 1.0 : 0.0)),
+        StatusColour(f.status),
+        FrameStatusName(f.status),
+        f.keyframe ? " (key frame)" : "");
+    if (f.keyframe) {
+      svg += fmt::format("<rect x=\"{:.1f}\" y=\"2\" width=\"{:.2f}\" height=\"6\" fill=\"#1f77b4\"/>",
+                         cell * static_cast<double>(i),
+                         std::max(1.0, cell - (cell > 3 ? 1.0 : 0.0)));
+    }
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+std::string StatusLegend() {
+  std::string html = "<div class=\"legend\">";
+  for (FrameStatus s : {FrameStatus::kOk,
+                        FrameStatus::kInterpolated,
+                        FrameStatus::kNoPerformer,
+                        FrameStatus::kFailed}) {
+    html += fmt::format("<span><span class=\"swatch\" style=\"background:{}\"></span>{}</span>",
+                        StatusColour(s),
+                        FrameStatusName(s));
+  }
+  html += "<span><span class=\"swatch\" style=\"background:#1f77b4\"></span>key frame (bar above)"
+          "</span></div>\n";
+  return html;
+}
+
+std::string KeyframeList(const std::vector<int>& key_frames) {
+  std::string list;
+  for (int k : key_frames) {
+    if (!list.empty()) list += ',';
+    list += std::to_string(k);
+  }
+  return list;
+}
+
+}  // namespace
+
+std::string ExampleInputsYaml(const UserInputs& used, const std::vector<int>& key_frames) {
+  UserInputs example = used;
+  bool stated_orientation = false;
+  for (const KeyframeInput& e : used.entries()) stated_orientation |= e.orientation.has_value();
+  for (int k : key_frames) {
+    KeyframeInput e;
+    e.frame = k;
+    example.Add(e);  // merges with an existing entry: its values are kept
+  }
+  std::string yaml =
+      "# Inputs for `silmocap solve --inputs FILE`, one entry per key frame (README, \"User\n"
+      "# inputs\"; core/user_inputs.h). State each value only where it changes:\n"
+      "#   orientation: left | right | backward-left | backward-right | forward-left | "
+      "forward-right\n"
+      "#   directions: {left_upper_arm: toward, right_lower_leg: away}   (foreshortened "
+      "segments)\n"
+      "#   joints: {left_wrist: [312.5, 200.0]}   (a highly occluded joint, pixels)\n";
+  if (!stated_orientation) {
+    yaml += "# No orientation is stated yet: give one on the first key frame.\n";
+  }
+  yaml += example.ToYamlString();
+  return yaml;
+}
+
+Status WriteReviewPage(const ReviewPageOptions& options) {
+  const fs::path dir(options.solve_dir);
+  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> frames,
+                            ReadPosesFile((dir / "poses.jsonl").string()));
+  UserInputs used;
+  if (!options.inputs_file.empty()) {
+    SILMOCAP_ASSIGN_OR_RETURN(used, UserInputs::ReadYaml(options.inputs_file));
+  }
+  std::vector<int> key_frames;
+  std::map<FrameStatus, int> counts;
+  for (const SolvedFrame& f : frames) {
+    if (f.keyframe) key_frames.push_back(f.frame);
+    ++counts[f.status];
+  }
+  const std::string example = ExampleInputsYaml(used, key_frames);
+  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic((dir / "inputs_example.yaml").string(), example));
+  const bool overlays = fs::exists(dir / "overlays");
+  auto overlay = [](size_t index) { return fmt::format("overlays/{:06d}.png", index); };
+  std::map<int, const KeyframeInput*> inputs_at;
+  for (const KeyframeInput& e : used.entries()) inputs_at[e.frame] = &e;
+
+  std::string html = HtmlPageStart("silmocap review: " + options.input);
+  html += fmt::format("<h1>Review: {}</h1>\n", HtmlEscape(options.input));
+  html += fmt::format(
+      "<p class=\"note\">{} frames: {} ok (fitted), {} interpolated, {} without a performer, {} "
+      "failed; {} key frames. Files: <a href=\"poses.jsonl\">poses.jsonl</a>, "
+      "<a href=\"motion.bvh\">motion.bvh</a>, <a href=\"solve.json\">solve.json</a>{}.</p>\n",
+      frames.size(),
+      counts[FrameStatus::kOk],
+      counts[FrameStatus::kInterpolated],
+      counts[FrameStatus::kNoPerformer],
+      counts[FrameStatus::kFailed],
+      key_frames.size(),
+      fs::exists(dir / "contact_sheet.png")
+          ? ", <a href=\"contact_sheet.png\">contact_sheet.png</a>"
+          : "");
+  html += "<h2>Status per frame</h2>\n" + StatusLegend() + StatusStripSvg(frames);
+
+  html += "<h2>Inputs used</h2>\n";
+  if (options.inputs_file.empty()) {
+    html +=
+        "<p>None: every key frame was lifted with the defaults (orientation forward-left, every "
+        "segment's distal end toward the camera). Correct them with an inputs file (below).</p>\n";
+  } else {
+    SILMOCAP_ASSIGN_OR_RETURN(const std::string text, ReadFileToString(options.inputs_file));
+    html += fmt::format("<p><code>{}</code>: {} inputs (counted as in the paper's Sec. 4).</p>\n"
+                        "<pre>{}</pre>\n",
+                        HtmlEscape(options.inputs_file),
+                        used.CountInputs(),
+                        HtmlEscape(text));
+  }
+
+  html += "<h2>Key frames</h2>\n";
+  html += overlays ? "<div class=\"legend\"><span><span class=\"swatch\" style=\"background:#e62828"
+                     "\"></span>performer's left</span><span><span class=\"swatch\" "
+                     "style=\"background:#285af0\"></span>right</span><span><span class=\"swatch\" "
+                     "style=\"background:#f0dc1e\"></span>head and torso</span><span><span "
+                     "class=\"swatch\" style=\"background:#66cc66\"></span>silhouette</span></div>\n"
+                   : "<p>No overlays (solved with --no-overlays).</p>\n";
+  html += "<div class=\"strip\">\n";
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const SolvedFrame& f = frames[i];
+    if (!f.keyframe) continue;
+    const auto in = inputs_at.find(f.frame);
+    html += fmt::format("<div class=\"kf\"><b>frame {}</b> <span class=\"status-{}\">{}</span>, fit "
+                        "score {:.3f}",
+                        f.frame,
+                        FrameStatusName(f.status),
+                        FrameStatusName(f.status),
+                        f.fit_score);
+    if (overlays) {
+      html += fmt::format("<img src=\"{}\" width=\"400\" alt=\"overlay of frame {}\">",
+                          overlay(i),
+                          f.frame);
+    }
+    html += fmt::format("<ul><li>inputs: {}</li></ul></div>\n",
+                        HtmlEscape(in != inputs_at.end() ? DescribeInputs(*in->second) : "none"));
+  }
+  html += "</div>\n";
+
+  html += "<h2>Example inputs file</h2>\n";
+  html += fmt::format(
+      "<p>Prefilled with the key frames (and the inputs used): <a href=\"inputs_example.yaml\">"
+      "inputs_example.yaml</a>. Edit it, then solve again:</p>\n<pre>build/silmocap solve {} "
+      "--out {} --keyframes list:{} --inputs inputs.yaml</pre>\n<pre>{}</pre>\n",
+      HtmlEscape(options.input),
+      HtmlEscape(options.solve_dir),
+      KeyframeList(key_frames),
+      HtmlEscape(example));
+
+  if (overlays) {
+    html += "<h2>Every frame</h2>\n<div class=\"frames\">\n";
+    for (size_t i = 0; i < frames.size(); ++i) {
+      const SolvedFrame& f = frames[i];
+      html += fmt::format(
+          "<figure id=\"f{0}\"{1}><img src=\"{2}\" loading=\"lazy\" alt=\"frame {0}\">"
+          "<figcaption>{0} <span class=\"status-{3}\">{3}</span>{4}</figcaption></figure>\n",
+          f.frame,
+          f.keyframe ? " class=\"key\"" : "",
+          overlay(i),
+          FrameStatusName(f.status),
+          f.keyframe ? " key" : "");
+    }
+    html += "</div>\n";
+  }
+  html += HtmlPageEnd();
+  return WriteFileAtomic((dir / "review.html").string(), html);
+}
+
+}  // namespace silmocap
