@@ -22,6 +22,37 @@ cv::Scalar SegmentColour(Segment s) {
   return {240, 220, 30};
 }
 
+// The legend of the colours above, bottom left: every overlay carries it, so an image read on
+// its own (a contact sheet cell, a frame in review.html) still says which side is which.
+void DrawLegend(cv::Mat& m, int thickness) {
+  struct Entry {
+    const char* label;
+    cv::Scalar colour;
+  };
+  const Entry entries[] = {{"performer's left", SegmentColour(Segment::kLeftUpperArm)},
+                           {"right", SegmentColour(Segment::kRightUpperArm)},
+                           {"head, torso", SegmentColour(Segment::kTorso)}};
+  const double font = 0.4 * thickness;
+  const int line_h = 14 * thickness;
+  const int box_h = line_h * 3 + 6 * thickness;
+  const int y0 = m.rows - box_h - 4;
+  if (y0 < 0 || m.cols < 140 * thickness) return;
+  cv::Mat box = m(cv::Rect(4, y0, 130 * thickness, box_h));
+  box *= 0.4;  // darken under the text so it reads on any background
+  for (int i = 0; i < 3; ++i) {
+    const int y = y0 + 3 * thickness + line_h * i + line_h / 2;
+    cv::line(m, {10, y}, {10 + 18 * thickness, y}, entries[i].colour, thickness + 1, cv::LINE_AA);
+    cv::putText(m,
+                entries[i].label,
+                {16 + 18 * thickness, y + 4 * thickness},
+                cv::FONT_HERSHEY_SIMPLEX,
+                font,
+                cv::Scalar(255, 255, 255),
+                1,
+                cv::LINE_AA);
+  }
+}
+
 }  // namespace
 
 ImageRgb8 DrawOverlay(const ImageRgb8& frame,
@@ -63,6 +94,7 @@ ImageRgb8 DrawOverlay(const ImageRgb8& frame,
                  cv::LINE_AA);
     }
   }
+  DrawLegend(m, thickness);
   const std::string caption = fmt::format("frame {} {}{}",
                                           solved.frame,
                                           FrameStatusName(solved.status),

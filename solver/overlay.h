@@ -11,8 +11,8 @@ namespace silmocap {
 
 // The frame with the silhouette (non-zero pixels of `silhouette`, same size as `frame` or empty)
 // tinted green, the model's segments drawn between `solved.joints2d` (performer's left in red,
-// right in blue, torso and head in yellow), joints as dots, and a caption with the frame number
-// and status.
+// right in blue, torso and head in yellow, the same in every overlay), joints as dots, a legend of
+// those colours (bottom left) and a caption with the frame number and status.
 ImageRgb8 DrawOverlay(const ImageRgb8& frame,
                       const ImageGray8& silhouette,
                       const SolvedFrame& solved);
