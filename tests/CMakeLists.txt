@@ -5,3 +5,11 @@ silmocap_add_test(silmocap_e2e_test
   DEPS silmocap_experiments silmocap_synth silmocap_solver silmocap_eval nlohmann_json::nlohmann_json
 )
 add_dependencies(silmocap_e2e_test silmocap)
+
+# The HTML pages in headless Chromium (tests/browser/browser_test.sh): skipped (exit 77) where
+# Chromium or its driver is absent, except in CI.
+add_test(NAME browser_pages
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/browser_test.sh $<TARGET_FILE:silmocap>
+                 ${PROJECT_BINARY_DIR}/browser_test
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(browser_pages PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
