@@ -11,6 +11,7 @@
 #include "core/file_io.h"
 #include "core/text_parse.h"
 #include "experiments/html_text.h"
+#include "experiments/render_cache.h"
 #include "experiments/svg_chart.h"
 
 namespace silmocap {
@@ -218,15 +219,21 @@ Status WriteIndexPage(const IndexPageOptions& options) {
   html += "</table>\n";
 
   html += "<h2>Inputs against accuracy</h2>\n";
-  const fs::path csv = page_dir / "sweeps" / "tolerance" / "sweep.csv";
-  const fs::path md = page_dir / "SWEEP_tolerance.md";
-  const fs::path sweep = fs::exists(csv) ? csv : md;
-  if (fs::exists(sweep)) {
+  // The sweep beside the page, else the source tree's results/ (a demo's table lives in
+  // results/runs/, the committed sweep table in results/).
+  fs::path sweep;
+  for (const fs::path& dir : {page_dir, fs::path(SourceOr(options.source_dir)) / "results"}) {
+    for (const fs::path& candidate :
+         {dir / "sweeps" / "tolerance" / "sweep.csv", dir / "SWEEP_tolerance.md"}) {
+      if (sweep.empty() && fs::exists(candidate)) sweep = candidate;
+    }
+  }
+  if (!sweep.empty()) {
     SILMOCAP_ASSIGN_OR_RETURN(const SweepTable table, ReadSweepTable(sweep));
     const std::string chart = SweepChart(table);
     html += chart.empty() ? "<p>The sweep table has no inputs and MPJAE columns.</p>\n" : chart;
     html += fmt::format("<p class=\"note\">From <code>{}</code> ({} runs).</p>\n",
-                        HtmlEscape(fs::relative(sweep, page_dir).generic_string()),
+                        HtmlEscape(sweep.generic_string()),
                         table.rows.size());
   } else {
     html +=

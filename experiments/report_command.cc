@@ -26,7 +26,11 @@ void AddReportCommand(CLI::App& app, int* exit_code) {
     // index.html beside the table: the same runs, linking to their report.html pages.
     const std::string index =
         (std::filesystem::path(*out).parent_path() / "index.html").string();
-    if (s.ok()) s = WriteIndexPage({*runs, index, command});
+    IndexPageOptions page;
+    page.run_dirs = *runs;
+    page.out_path = index;
+    page.command = command;
+    if (s.ok()) s = WriteIndexPage(page);
     if (!s.ok()) {
       std::fprintf(stderr, "silmocap report: %s\n", s.message().c_str());
       *exit_code = 1;

@@ -22,7 +22,14 @@
 
   const scene = new THREE.Scene();
   const camera = new THREE.PerspectiveCamera(40, width / height, 0.05, 100);
+  // The floor under the true feet: the lowest true joint over the clip (pelvis-centred frames).
+  let floor = 0;
+  for (const joints of data.skeletons[0].joints) {
+    if (!joints) continue;
+    for (let j = 1; j < joints.length; j += 3) floor = Math.min(floor, joints[j]);
+  }
   const grid = new THREE.GridHelper(4, 16, 0xbbbbbb, 0xdddddd);
+  grid.position.y = floor;
   scene.add(grid);
 
   // One skeleton: solid lines for the centre and the left side, dashed for the right side (the
