@@ -73,9 +73,9 @@ std::vector<double> NiceTicks(double lo, double hi, int count) {
     step = m * magnitude;
     if (step >= raw) break;
   }
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) {
-    ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
-  }
+  // Multiples of the step (not a running sum, which drifts).
+  const double first = std::ceil(lo / step - 1e-9);
+  for (double i = first; i * step <= hi + step * 1e-9; i += 1.0) ticks.push_back(i * step);
   return ticks;
 }
 
