@@ -11,7 +11,7 @@ body { font: 14px/1.4 system-ui, sans-serif; margin: 16px 24px; color: #222; bac
 h1 { font-size: 22px; margin: 0 0 4px; } h2 { font-size: 17px; margin: 24px 0 8px; }
 table { border-collapse: collapse; margin: 8px 0; }
 th, td { border: 1px solid #ccc; padding: 3px 8px; text-align: right; }
-th { background: #f2f2f2; } td.l, th.l { text-align: left; }
+th { background: #f2f2f2; } td.l, th.l { text-align: left; white-space: nowrap; }
 .swatch { display: inline-block; width: 12px; height: 12px; border-radius: 2px;
           vertical-align: -1px; margin-right: 4px; }
 .note { color: #555; max-width: 62em; }

@@ -107,6 +107,22 @@ std::string ErrorChartsHtml(const RunReportData& data) {
       "<p class=\"note\">One line per method; dashed vertical lines are the key frames; the "
       "tick rows under each plot mark the frames where a (simulated) user gave inputs, by kind, "
       "in the method's colour.</p>\n";
+  // A method may count joint inputs that its inputs file does not place on frames (the Taylor
+  // baseline's clicks are its 2D input, not corrections): say so rather than draw no ticks.
+  for (const ReportMethod& m : data.methods) {
+    int listed = 0;
+    for (const KeyframeInput& e : m.inputs.entries()) listed += static_cast<int>(e.joints_px.size());
+    const double counted = m.Metric("inputs_breakdown.joints");
+    if (std::isfinite(counted) && counted > listed) {
+      html += fmt::format(
+          "<p class=\"note\">{}: {:.0f} joint inputs counted, {} of them listed by frame in "
+          "inputs_{}.yaml (the others have no ticks).</p>\n",
+          HtmlEscape(m.name),
+          counted,
+          listed,
+          HtmlEscape(m.name));
+    }
+  }
   html += LineChartSvg(FrameColumnChart(
       data, "mpjae_deg", "MPJAE per frame (mean over the 10 segments)", "degrees"));
   html += LineChartSvg(FrameColumnChart(

@@ -2,6 +2,8 @@
 // and every method's estimate drawn over it (SVG over the copied PNG, so the lines stay sharp
 // at any zoom and no image is re-encoded), the true silhouette beside it, and the inputs each
 // method's user gave on that frame.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <system_error>
 
@@ -16,7 +18,29 @@ namespace silmocap {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr double kTileWidthPx = 400.0;  // displayed width of a key frame
+constexpr double kTileHeightPx = 340.0;  // displayed height of a key frame's crop
+
+// The region of the frame around the performer: every drawn joint (truth and estimates) with a
+// margin, at least a third of the frame high so that a distant performer keeps some context.
+struct Crop {
+  double x = 0, y = 0, w = 1, h = 1;
+};
+Crop CropAround(const std::vector<const std::array<glm::dvec2, kNumJoints>*>& skeletons,
+                int width,
+                int height) {
+  double x0 = width, y0 = height, x1 = 0, y1 = 0;
+  for (const auto* joints : skeletons) {
+    for (const glm::dvec2& p : *joints) {
+      if (!std::isfinite(p.x + p.y)) continue;
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
+      x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+  }
+  if (!(x1 > x0 && y1 > y0)) return {0, 0, static_cast<double>(width), static_cast<double>(height)};
+  const double h = std::max({(y1 - y0) * 1.3, height / 3.0, 8.0});
+  const double w = std::max((x1 - x0) * 1.3, h * 0.75);
+  return {(x0 + x1 - w) / 2, (y0 + y1 - h) / 2, w, h};
+}
 
 const SolvedFrame* FindFrame(const std::vector<SolvedFrame>& poses, int frame) {
   for (const SolvedFrame& f : poses) {
@@ -68,37 +92,62 @@ StatusOr<std::string> KeyframeStripHtml(const RunReportData& data,
       SILMOCAP_RETURN_IF_ERROR(
           CopyFileAtomic(mask_png.string(), (fs::path(files_dir) / "masks" / name).string()));
     }
-    const double scale = kTileWidthPx / std::max(1, info.width);
-    const double h = info.height * scale;
-    html += fmt::format("<div class=\"kf\" id=\"key-{}\"><b>frame {}</b>\n<div class=\"pair\">", k, k);
-    html += fmt::format(
-        "<svg width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\">"
-        "<image href=\"{2}/frames/{3}\" width=\"{0:.0f}\" height=\"{1:.0f}\"/>",
-        kTileWidthPx,
-        h,
-        files_prefix,
-        name);
-    if (const FrameTruth* t = FindTruth(data.truth, k)) {
-      html += SkeletonSvg(t->joints2d, scale, {std::string(kTruthColour), 2.2, true});
-    }
+    const FrameTruth* truth = FindTruth(data.truth, k);
+    std::vector<const std::array<glm::dvec2, kNumJoints>*> drawn;
+    std::vector<std::pair<const ReportMethod*, const SolvedFrame*>> estimates;
+    if (truth != nullptr) drawn.push_back(&truth->joints2d);
     for (const ReportMethod& m : data.methods) {
       const SolvedFrame* f = FindFrame(m.poses, k);
       if (f == nullptr || f->status == FrameStatus::kNoPerformer ||
           f->status == FrameStatus::kFailed) {
         continue;
       }
-      html += SkeletonSvg(f->joints2d, scale, {m.colour, 1.6, false});
+      drawn.push_back(&f->joints2d);
+      estimates.emplace_back(&m, f);
+    }
+    const Crop c = CropAround(drawn, info.width, info.height);
+    const double shown_w = kTileHeightPx * c.w / c.h;
+    const double stroke = c.h / 150.0;  // about 2 screen pixels at the shown size
+    // The crop is the SVG's viewBox over the whole frame: joints stay in image pixels.
+    const std::string view = fmt::format("width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"{:.1f} "
+                                         "{:.1f} {:.1f} {:.1f}\" preserveAspectRatio=\"xMidYMid "
+                                         "slice\"",
+                                         shown_w,
+                                         kTileHeightPx,
+                                         c.x,
+                                         c.y,
+                                         c.w,
+                                         c.h);
+    html += fmt::format("<div class=\"kf\" id=\"key-{}\"><b>frame {}</b>\n<div class=\"pair\">", k, k);
+    html += fmt::format("<svg {}><rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
+                        "height=\"{:.1f}\" fill=\"#000\"/><image href=\"{}/frames/{}\" "
+                        "width=\"{}\" height=\"{}\"/>",
+                        view,
+                        c.x,
+                        c.y,
+                        c.w,
+                        c.h,
+                        files_prefix,
+                        name,
+                        info.width,
+                        info.height);
+    if (truth != nullptr) {
+      html += SkeletonSvg(truth->joints2d, 1.0, {std::string(kTruthColour), 1.4 * stroke, true});
+    }
+    for (const auto& [m, f] : estimates) {
+      html += SkeletonSvg(f->joints2d, 1.0, {m->colour, stroke, false});
     }
     html += "</svg>";
     if (has_mask) {
       html += fmt::format(
-          "<img src=\"{}/masks/{}\" width=\"{:.0f}\" height=\"{:.0f}\" alt=\"true silhouette, "
-          "frame {}\">",
+          "<svg {}><title>true silhouette, frame {}</title><image href=\"{}/masks/{}\" "
+          "width=\"{}\" height=\"{}\"/></svg>",
+          view,
+          k,
           files_prefix,
           name,
-          kTileWidthPx / 2,
-          h / 2,
-          k);
+          info.width,
+          info.height);
     }
     html += "</div>\n<ul>";
     bool any = false;

@@ -65,7 +65,7 @@ std::string SkeletonSvg(const std::array<glm::dvec2, kNumJoints>& joints_px,
                         const SkeletonSvgStyle& style) {
   const std::string colour = HtmlEscape(style.colour);
   std::string g = "<g stroke-linecap=\"round\">";
-  if (style.halo) g += Lines(joints_px, scale, "#ffffff", style.width_px + 2.5, false);
+  if (style.halo) g += Lines(joints_px, scale, "#ffffff", style.width_px * 2.2, false);
   g += Lines(joints_px, scale, colour, style.width_px, true);
   for (const glm::dvec2& p : joints_px) {
     if (!std::isfinite(p.x + p.y)) continue;

@@ -14,7 +14,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Margins of the plot area inside the SVG, in pixels: room for tick labels and axis titles.
-constexpr double kLeft = 56, kRight = 16, kTop = 30, kBottom = 40;
+constexpr double kLeft = 80, kRight = 16, kTop = 30, kBottom = 40;
 constexpr double kTickRowPx = 16;
 
 struct Range {
@@ -75,7 +75,7 @@ std::vector<double> NiceTicks(double lo, double hi, int count) {
   }
   // Multiples of the step (not a running sum, which drifts).
   const double first = std::ceil(lo / step - 1e-9);
-  for (double i = first; i * step <= hi + step * 1e-9; i += 1.0) ticks.push_back(i * step);
+  for (double i = first; i * step <= hi + step * 1e-9; i += 1.0) ticks.push_back(i == 0.0 ? 0.0 : i * step);
   return ticks;
 }
 
