@@ -85,7 +85,7 @@
 
   // Orbit: drag to turn around the pelvis, wheel to move nearer. The start is the video camera's
   // view (camera frame: x right, y up, z toward the camera).
-  const orbit = { azimuth: 0, elevation: 0.15, distance: 4.2 };
+  const orbit = { azimuth: 0, elevation: 0.15, distance: 3.2 };
   function placeCamera() {
     const e = orbit.elevation, a = orbit.azimuth, d = orbit.distance;
     camera.position.set(d * Math.cos(e) * Math.sin(a), d * Math.sin(e), d * Math.cos(e) * Math.cos(a));
