@@ -22,11 +22,21 @@ using Json = nlohmann::ordered_json;
 
 constexpr std::string_view kSweptKey = "user.occlusion_tolerance";
 
-std::string Cell(const Json& j, const std::vector<std::string>& path, int decimals) {
-  const Json* v = &j;
-  for (const std::string& p : path) {
-    if (!v->is_object() || !v->contains(p)) return "-";
-    v = &(*v)[p];
+// The number at `path` under `j`: summary.json keeps flattened metric names as keys
+// ("mpjae_deg.mean", experiments/run_outputs.cc), so the dotted key is tried before the nesting.
+std::string Cell(const Json& j, const std::string& path, int decimals) {
+  const Json* v = nullptr;
+  if (j.contains(path)) {
+    v = &j[path];
+  } else {
+    const Json* at = &j;
+    std::string part;
+    std::istringstream in(path);
+    while (std::getline(in, part, '.')) {
+      if (!at->is_object() || !at->contains(part)) return "-";
+      at = &(*at)[part];
+    }
+    v = at;
   }
   return v->is_number() ? fmt::format("{:.{}f}", v->get<double>(), decimals) : "-";
 }
@@ -193,14 +203,14 @@ Status WriteIndexPage(const IndexPageOptions& options) {
           HtmlEscape(s.value("name", std::string("?"))),
           colours.Of(it.key()),
           HtmlEscape(it.key()),
-          Cell(s, {"frames"}, 0),
-          Cell(s, {"keyframes"}, 0),
-          Cell(m, {"inputs"}, 0),
-          Cell(m, {"joint2d_err_pct_height", "median"}, 2),
-          Cell(m, {"mpjae_deg", "mean"}, 2),
-          Cell(m, {"keyframes", "mpjae_deg", "mean"}, 2),
-          Cell(m, {"pa_mpjpe_pct_height", "mean"}, 2),
-          Cell(m, {"time_ms_per_frame"}, 2),
+          Cell(s, "frames", 0),
+          Cell(s, "keyframes", 0),
+          Cell(m, "inputs", 0),
+          Cell(m, "joint2d_err_pct_height.median", 2),
+          Cell(m, "mpjae_deg.mean", 2),
+          Cell(m, "keyframes.mpjae_deg.mean", 2),
+          Cell(m, "pa_mpjpe_pct_height.mean", 2),
+          Cell(m, "time_ms_per_frame", 2),
           link);
     }
   }

@@ -14,7 +14,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Margins of the plot area inside the SVG, in pixels: room for tick labels and axis titles.
-constexpr double kLeft = 80, kRight = 16, kTop = 30, kBottom = 40;
+constexpr double kLeft = 80, kRight = 16, kTop = 40, kBottom = 40;
 constexpr double kTickRowPx = 16;
 
 struct Range {
@@ -95,6 +95,14 @@ std::string LineChartSvg(const LineChart& chart) {
   if (std::isfinite(chart.y_max) && chart.y_max > yr.lo) yr.hi = chart.y_max;
   xr.Settle();
   yr.Settle();
+  // Scatter plots get a margin on x, so that the outermost points and their labels show.
+  bool any_points = false;
+  for (const ChartSeries& s : chart.series) any_points |= s.points;
+  if (any_points) {
+    const double pad = 0.04 * (xr.hi - xr.lo);
+    xr.lo -= pad;
+    xr.hi += pad;
+  }
   const std::vector<double> yticks = NiceTicks(yr.lo, yr.hi, 5);
   if (!yticks.empty()) yr.hi = std::max(yr.hi, yticks.back());
   const Scale sx{xr.lo, xr.hi, kLeft, width - kRight};
@@ -109,18 +117,18 @@ std::string LineChartSvg(const LineChart& chart) {
   svg += fmt::format("<text x=\"{}\" y=\"14\" class=\"title\">{}</text>\n",
                      Num(kLeft),
                      HtmlEscape(chart.title));
-  // Legend: right-aligned on the title line.
+  // Legend: a line of its own under the title, from the left.
   if (chart.legend) {
-    double x = width - kRight;
-    for (auto it = chart.series.rbegin(); it != chart.series.rend(); ++it) {
-      x -= 7.0 * static_cast<double>(it->name.size()) + 26.0;
+    double x = kLeft;
+    for (const ChartSeries& s : chart.series) {
       svg += fmt::format(
-          "<rect x=\"{}\" y=\"6\" width=\"12\" height=\"4\" fill=\"{}\"/>"
-          "<text x=\"{}\" y=\"12\" class=\"legend\">{}</text>\n",
+          "<rect x=\"{}\" y=\"24\" width=\"12\" height=\"4\" fill=\"{}\"/>"
+          "<text x=\"{}\" y=\"30\" class=\"legend\">{}</text>\n",
           Num(x),
-          HtmlEscape(it->colour),
+          HtmlEscape(s.colour),
           Num(x + 16),
-          HtmlEscape(it->name));
+          HtmlEscape(s.name));
+      x += 6.5 * static_cast<double>(s.name.size()) + 30.0;
     }
   }
   // Grid and y axis.
