@@ -24,7 +24,7 @@ int Count(const std::string& text, const std::string& what) {
 
 TEST(NiceTicks, RoundStepsCoverTheRange) {
   EXPECT_EQ(NiceTicks(0.0, 10.0, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
-  const std::vector<double> small = NiceTicks(0.0, 0.9, 4);
+  const std::vector<double> small = NiceTicks(0.0, 0.9, 5);
   ASSERT_EQ(small.size(), 5u);
   for (size_t i = 0; i < small.size(); ++i) EXPECT_NEAR(small[i], 0.2 * i, 1e-12);
   EXPECT_TRUE(NiceTicks(1.0, 1.0, 5).empty());
