@@ -40,4 +40,5 @@ frames=$(ls -d "$cache"/*/frames | head -n 1)
 "$bin" solve "$frames" --out "$work/solve" --keyframes every:5 >/dev/null
 
 CHROMIUM="$chromium" node tests/browser/check_pages.mjs --screens "$work/screens" \
-  "$run/report.html#viewer" "$work/solve/review.html" "$work/results/index.html"
+  "$run/report.html#viewer" "$work/solve/review.html#has=.kf img" \
+  "$work/results/index.html#has=a[href$='report.html']"

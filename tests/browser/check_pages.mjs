@@ -5,8 +5,9 @@
 //     net::ERR_FILE_NOT_FOUND), no HTTP status >= 400, every <img> decoded, no console error and
 //     no uncaught exception;
 //   - with "#viewer" after the path: the 3D viewer set data-frames-loaded to its frame count
-//     (> 0) and its WebGL canvas drew something.
-// Usage: node check_pages.mjs [--screens DIR] PAGE.html[#viewer] ...
+//     (> 0) and its WebGL canvas drew something;
+//   - with "#has=SELECTOR": the page has at least one element matching SELECTOR.
+// Usage: node check_pages.mjs [--screens DIR] PAGE.html[#viewer|#has=SELECTOR] ...
 // Prints one line per check and "N passed, M failed"; exits 1 on any failure.
 import { mkdirSync } from 'node:fs';
 import { resolve, basename } from 'node:path';
@@ -39,7 +40,8 @@ async function inkOf(page, png) {
       const k = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
       counts.set(k, (counts.get(k) || 0) + 1);
     }
-    const top = Math.max(...counts.values());
+    let top = 0;
+    for (const n of counts.values()) top = Math.max(top, n);
     return { ink: 1 - top / (d.length / 4), colours: counts.size };
   }, png.toString('base64'));
 }
@@ -60,7 +62,9 @@ const browser = await chromium.launch({
 });
 try {
   for (const spec of pages) {
-    const [path, fragment] = spec.split('#');
+    const at = spec.indexOf('#');
+    const path = at < 0 ? spec : spec.slice(0, at);
+    const fragment = at < 0 ? '' : spec.slice(at + 1);
     const name = basename(path);
     const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
     const problems = [];
@@ -78,6 +82,11 @@ try {
       return imgs.filter((i) => i.naturalWidth === 0).map((i) => i.getAttribute('src'));
     });
     check(`${name}: every image decoded`, broken.length === 0, broken.slice(0, 5).join(', '));
+    if (fragment && fragment.startsWith('has=')) {
+      const selector = fragment.slice(4);
+      const n = await page.locator(selector).count();
+      check(`${name}: has ${selector}`, n > 0, `${n} found`);
+    }
     if (fragment === 'viewer') {
       let frames = null;
       try {
