@@ -44,12 +44,23 @@ std::string HtmlEscape(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -58,14 +69,14 @@ std::string HtmlEscape(std::string_view text) {
 std::string MethodColour(int index) {
   // Tableau 10 without its grey (kept for "interpolated" and the grid).
   static constexpr std::array<std::string_view, 9> kPalette = {"#1f77b4",
-                                                              "#ff7f0e",
-                                                              "#2ca02c",
-                                                              "#d62728",
-                                                              "#9467bd",
-                                                              "#8c564b",
-                                                              "#e377c2",
-                                                              "#bcbd22",
-                                                              "#17becf"};
+                                                               "#ff7f0e",
+                                                               "#2ca02c",
+                                                               "#d62728",
+                                                               "#9467bd",
+                                                               "#8c564b",
+                                                               "#e377c2",
+                                                               "#bcbd22",
+                                                               "#17becf"};
   const size_t i = static_cast<size_t>(index < 0 ? 0 : index) % kPalette.size();
   return std::string(kPalette[i]);
 }

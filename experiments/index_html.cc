@@ -97,7 +97,8 @@ StatusOr<SweepTable> ReadSweepTable(const fs::path& path) {
       continue;
     }
     if (cells.size() != header.size()) {
-      return DataLoss("{}:{}: {} cells, the header has {}", path.string(), n, cells.size(), header.size());
+      return DataLoss(
+          "{}:{}: {} cells, the header has {}", path.string(), n, cells.size(), header.size());
     }
     std::map<std::string, std::string> row;
     for (size_t i = 0; i < cells.size(); ++i) row[header[i]] = cells[i];
@@ -151,7 +152,8 @@ std::string SweepChart(const SweepTable& table) {
     }
   }
   LineChart chart;
-  chart.title = "Tolerance sweep: user inputs against MPJAE (labels: " + std::string(kSweptKey) + ")";
+  chart.title =
+      "Tolerance sweep: user inputs against MPJAE (labels: " + std::string(kSweptKey) + ")";
   chart.x_label = "user inputs";
   chart.y_label = "MPJAE (deg)";
   chart.height_px = 360;
@@ -184,8 +186,7 @@ Status WriteIndexPage(const IndexPageOptions& options) {
     const std::string path = (fs::path(dir) / "summary.json").string();
     SILMOCAP_ASSIGN_OR_RETURN(const std::string text, ReadFileToString(path));
     const Json s = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (s.is_discarded() || !s.is_object() || !s.contains("methods") ||
-        !s["methods"].is_object()) {
+    if (s.is_discarded() || !s.is_object() || !s.contains("methods") || !s["methods"].is_object()) {
       return DataLoss("{}: not a run summary (expected an object with \"methods\")", path);
     }
     const fs::path report = fs::absolute(fs::path(dir)) / "report.html";

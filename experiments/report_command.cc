@@ -1,9 +1,8 @@
 // `silmocap report RUNS... --out FILE`.
 #include <cstdio>
+#include <filesystem>
 
 #include <CLI/CLI.hpp>
-
-#include <filesystem>
 
 #include "experiments/commands.h"
 #include "experiments/index_html.h"
@@ -24,8 +23,7 @@ void AddReportCommand(CLI::App& app, int* exit_code) {
     command += " --out " + *out;
     Status s = WriteAccuracyTable(*runs, command, *out);
     // index.html beside the table: the same runs, linking to their report.html pages.
-    const std::string index =
-        (std::filesystem::path(*out).parent_path() / "index.html").string();
+    const std::string index = (std::filesystem::path(*out).parent_path() / "index.html").string();
     IndexPageOptions page;
     page.run_dirs = *runs;
     page.out_path = index;

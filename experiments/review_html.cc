@@ -17,10 +17,14 @@ namespace {
 // Status colours, shared by the strip and the captions' legend.
 std::string StatusColour(FrameStatus s) {
   switch (s) {
-    case FrameStatus::kOk: return "#2ca02c";
-    case FrameStatus::kInterpolated: return "#bbbbbb";
-    case FrameStatus::kNoPerformer: return "#d62728";
-    case FrameStatus::kFailed: return "#111111";
+    case FrameStatus::kOk:
+      return "#2ca02c";
+    case FrameStatus::kInterpolated:
+      return "#bbbbbb";
+    case FrameStatus::kNoPerformer:
+      return "#d62728";
+    case FrameStatus::kFailed:
+      return "#111111";
   }
   return "#bbbbbb";
 }
@@ -31,7 +35,8 @@ std::string StatusStripSvg(const std::vector<SolvedFrame>& frames) {
   const double cell = std::max(1.0, std::min(8.0, 1000.0 / std::max<size_t>(1, frames.size())));
   const double width = cell * static_cast<double>(frames.size());
   std::string svg = fmt::format(
-      "<svg class=\"chart\" width=\"{0:.0f}\" height=\"40\" viewBox=\"0 0 {0:.0f} 40\">", width + 2);
+      "<svg class=\"chart\" width=\"{0:.0f}\" height=\"40\" viewBox=\"0 0 {0:.0f} 40\">",
+      width + 2);
   for (size_t i = 0; i < frames.size(); ++i) {
     const SolvedFrame& f = frames[i];
     svg += fmt::format(
@@ -44,9 +49,10 @@ std::string StatusStripSvg(const std::vector<SolvedFrame>& frames) {
         FrameStatusName(f.status),
         f.keyframe ? " (key frame)" : "");
     if (f.keyframe) {
-      svg += fmt::format("<rect x=\"{:.1f}\" y=\"2\" width=\"{:.2f}\" height=\"6\" fill=\"#1f77b4\"/>",
-                         cell * static_cast<double>(i),
-                         std::max(1.0, cell - (cell > 3 ? 1.0 : 0.0)));
+      svg +=
+          fmt::format("<rect x=\"{:.1f}\" y=\"2\" width=\"{:.2f}\" height=\"6\" fill=\"#1f77b4\"/>",
+                      cell * static_cast<double>(i),
+                      std::max(1.0, cell - (cell > 3 ? 1.0 : 0.0)));
     }
   }
   svg += "</svg>\n";
@@ -63,8 +69,9 @@ std::string StatusLegend() {
                         StatusColour(s),
                         FrameStatusName(s));
   }
-  html += "<span><span class=\"swatch\" style=\"background:#1f77b4\"></span>key frame (bar above)"
-          "</span></div>\n";
+  html +=
+      "<span><span class=\"swatch\" style=\"background:#1f77b4\"></span>key frame (bar above)"
+      "</span></div>\n";
   return html;
 }
 
@@ -148,35 +155,37 @@ Status WriteReviewPage(const ReviewPageOptions& options) {
         "segment's distal end toward the camera). Correct them with an inputs file (below).</p>\n";
   } else {
     SILMOCAP_ASSIGN_OR_RETURN(const std::string text, ReadFileToString(options.inputs_file));
-    html += fmt::format("<p><code>{}</code>: {} inputs (counted as in the paper's Sec. 4).</p>\n"
-                        "<pre>{}</pre>\n",
-                        HtmlEscape(options.inputs_file),
-                        used.CountInputs(),
-                        HtmlEscape(text));
+    html += fmt::format(
+        "<p><code>{}</code>: {} inputs (counted as in the paper's Sec. 4).</p>\n"
+        "<pre>{}</pre>\n",
+        HtmlEscape(options.inputs_file),
+        used.CountInputs(),
+        HtmlEscape(text));
   }
 
   html += "<h2>Key frames</h2>\n";
-  html += overlays ? "<div class=\"legend\"><span><span class=\"swatch\" style=\"background:#e62828"
-                     "\"></span>performer's left</span><span><span class=\"swatch\" "
-                     "style=\"background:#285af0\"></span>right</span><span><span class=\"swatch\" "
-                     "style=\"background:#f0dc1e\"></span>head and torso</span><span><span "
-                     "class=\"swatch\" style=\"background:#66cc66\"></span>silhouette</span></div>\n"
-                   : "<p>No overlays (solved with --no-overlays).</p>\n";
+  html += overlays
+              ? "<div class=\"legend\"><span><span class=\"swatch\" style=\"background:#e62828"
+                "\"></span>performer's left</span><span><span class=\"swatch\" "
+                "style=\"background:#285af0\"></span>right</span><span><span class=\"swatch\" "
+                "style=\"background:#f0dc1e\"></span>head and torso</span><span><span "
+                "class=\"swatch\" style=\"background:#66cc66\"></span>silhouette</span></div>\n"
+              : "<p>No overlays (solved with --no-overlays).</p>\n";
   html += "<div class=\"strip\">\n";
   for (size_t i = 0; i < frames.size(); ++i) {
     const SolvedFrame& f = frames[i];
     if (!f.keyframe) continue;
     const auto in = inputs_at.find(f.frame);
-    html += fmt::format("<div class=\"kf\"><b>frame {}</b> <span class=\"status-{}\">{}</span>, fit "
-                        "score {:.3f}",
-                        f.frame,
-                        FrameStatusName(f.status),
-                        FrameStatusName(f.status),
-                        f.fit_score);
+    html += fmt::format(
+        "<div class=\"kf\"><b>frame {}</b> <span class=\"status-{}\">{}</span>, fit "
+        "score {:.3f}",
+        f.frame,
+        FrameStatusName(f.status),
+        FrameStatusName(f.status),
+        f.fit_score);
     if (overlays) {
-      html += fmt::format("<img src=\"{}\" width=\"400\" alt=\"overlay of frame {}\">",
-                          overlay(i),
-                          f.frame);
+      html += fmt::format(
+          "<img src=\"{}\" width=\"400\" alt=\"overlay of frame {}\">", overlay(i), f.frame);
     }
     html += fmt::format("<ul><li>inputs: {}</li></ul></div>\n",
                         HtmlEscape(in != inputs_at.end() ? DescribeInputs(*in->second) : "none"));

@@ -62,7 +62,8 @@ std::string DescribeInputs(const KeyframeInput& entry) {
   }
   if (!entry.joints_px.empty()) {
     if (!out.empty()) out += "; ";
-    out += fmt::format("{} joint{}:", entry.joints_px.size(), entry.joints_px.size() == 1 ? "" : "s");
+    out +=
+        fmt::format("{} joint{}:", entry.joints_px.size(), entry.joints_px.size() == 1 ? "" : "s");
     for (const auto& [joint, px] : entry.joints_px) {
       out += fmt::format(" {} ({:.0f}, {:.0f})", JointName(joint), px.x, px.y);
     }
@@ -149,17 +150,15 @@ StatusOr<RunReportSummary> WriteRunReport(const RunReportOptions& options) {
                             KeyframeStripHtml(data, files.string(), prefix));
   html += strip;
   html += "<h2>3D viewer</h2>\n";
-  SILMOCAP_ASSIGN_OR_RETURN(
-      const std::string viewer,
-      ViewerHtml(data, files.string(), prefix, SourceOr(options.source_dir)));
+  SILMOCAP_ASSIGN_OR_RETURN(const std::string viewer,
+                            ViewerHtml(data, files.string(), prefix, SourceOr(options.source_dir)));
   html += viewer;
   html += HtmlPageEnd();
 
   RunReportSummary summary;
   summary.page = (fs::path(options.run_dir) / "report.html").string();
   SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic(summary.page, html));
-  summary.time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }
 

@@ -111,7 +111,8 @@ std::string ErrorChartsHtml(const RunReportData& data) {
   // baseline's clicks are its 2D input, not corrections): say so rather than draw no ticks.
   for (const ReportMethod& m : data.methods) {
     int listed = 0;
-    for (const KeyframeInput& e : m.inputs.entries()) listed += static_cast<int>(e.joints_px.size());
+    for (const KeyframeInput& e : m.inputs.entries())
+      listed += static_cast<int>(e.joints_px.size());
     const double counted = m.Metric("inputs_breakdown.joints");
     if (std::isfinite(counted) && counted > listed) {
       html += fmt::format(
@@ -146,7 +147,8 @@ std::string ErrorChartsHtml(const RunReportData& data) {
       std::vector<double> frames;
       std::vector<double> errors = SegmentErrors(data, m, s, &frames);
       if (frames.empty()) continue;
-      chart.series.push_back({m.name, m.colour, std::move(frames), std::move(errors), {}, true, false});
+      chart.series.push_back(
+          {m.name, m.colour, std::move(frames), std::move(errors), {}, true, false});
     }
     html += LineChartSvg(chart);
   }

@@ -43,6 +43,7 @@ struct RunReportData {
 
 // Reads the run folder and its render. Errors name the file: a missing or malformed
 // summary.json or frames.csv, a malformed poses or inputs file, a render without truth.
-StatusOr<RunReportData> ReadRunReportData(const std::string& run_dir, const std::string& render_dir);
+StatusOr<RunReportData> ReadRunReportData(const std::string& run_dir,
+                                          const std::string& render_dir);
 
 }  // namespace silmocap

@@ -109,28 +109,31 @@ StatusOr<std::string> KeyframeStripHtml(const RunReportData& data,
     const double shown_w = kTileHeightPx * c.w / c.h;
     const double stroke = c.h / 150.0;  // about 2 screen pixels at the shown size
     // The crop is the SVG's viewBox over the whole frame: joints stay in image pixels.
-    const std::string view = fmt::format("width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"{:.1f} "
-                                         "{:.1f} {:.1f} {:.1f}\" preserveAspectRatio=\"xMidYMid "
-                                         "slice\"",
-                                         shown_w,
-                                         kTileHeightPx,
-                                         c.x,
-                                         c.y,
-                                         c.w,
-                                         c.h);
-    html += fmt::format("<div class=\"kf\" id=\"key-{}\"><b>frame {}</b>\n<div class=\"pair\">", k, k);
-    html += fmt::format("<svg {}><rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
-                        "height=\"{:.1f}\" fill=\"#000\"/><image href=\"{}/frames/{}\" "
-                        "width=\"{}\" height=\"{}\"/>",
-                        view,
-                        c.x,
-                        c.y,
-                        c.w,
-                        c.h,
-                        files_prefix,
-                        name,
-                        info.width,
-                        info.height);
+    const std::string view = fmt::format(
+        "width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"{:.1f} "
+        "{:.1f} {:.1f} {:.1f}\" preserveAspectRatio=\"xMidYMid "
+        "slice\"",
+        shown_w,
+        kTileHeightPx,
+        c.x,
+        c.y,
+        c.w,
+        c.h);
+    html +=
+        fmt::format("<div class=\"kf\" id=\"key-{}\"><b>frame {}</b>\n<div class=\"pair\">", k, k);
+    html += fmt::format(
+        "<svg {}><rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" "
+        "height=\"{:.1f}\" fill=\"#000\"/><image href=\"{}/frames/{}\" "
+        "width=\"{}\" height=\"{}\"/>",
+        view,
+        c.x,
+        c.y,
+        c.w,
+        c.h,
+        files_prefix,
+        name,
+        info.width,
+        info.height);
     if (truth != nullptr) {
       html += SkeletonSvg(truth->joints2d, 1.0, {std::string(kTruthColour), 1.4 * stroke, true});
     }

@@ -71,7 +71,9 @@ std::string ViewerData(const RunReportData& data) {
     js += fmt::format("[{},{},\"{}\"],",
                       Index(ProximalJoint(s)),
                       Index(DistalJoint(s)),
-                      IsLeftSide(s) ? "left" : IsRightSide(s) ? "right" : "centre");
+                      IsLeftSide(s)    ? "left"
+                      : IsRightSide(s) ? "right"
+                                       : "centre");
   }
   js += fmt::format("[{},{},\"left\"],[{},{},\"right\"],[{},{},\"left\"],[{},{},\"right\"]],\n",
                     Index(Joint::kNeck),
@@ -108,23 +110,22 @@ StatusOr<std::string> ViewerHtml(const RunReportData& data,
   SILMOCAP_RETURN_IF_ERROR(
       CopyFileAtomic((source / "third_party" / "three" / "three.min.js").string(),
                      (files / "three.min.js").string()));
-  SILMOCAP_RETURN_IF_ERROR(
-      CopyFileAtomic((source / "third_party" / "three" / "LICENSE").string(),
-                     (files / "three.LICENSE").string()));
+  SILMOCAP_RETURN_IF_ERROR(CopyFileAtomic((source / "third_party" / "three" / "LICENSE").string(),
+                                          (files / "three.LICENSE").string()));
   SILMOCAP_RETURN_IF_ERROR(
       CopyFileAtomic((source / "experiments" / "report_assets" / "viewer.js").string(),
                      (files / "viewer.js").string()));
-  SILMOCAP_RETURN_IF_ERROR(
-      WriteFileAtomic((files / "viewer_data.js").string(), ViewerData(data)));
+  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic((files / "viewer_data.js").string(), ViewerData(data)));
 
   std::string html =
       "<p class=\"note\">The true skeleton and each method's estimate, each centred on its "
       "pelvis (the lifts are scaled orthographic: their shape is the estimate, not their "
       "position). Drag to orbit, scroll to zoom. The first view is the camera's.</p>\n";
   html += "<div class=\"controls\"><button id=\"viewer-play\">Play</button>";
-  html += "<input id=\"viewer-frame\" type=\"range\" min=\"0\" max=\"0\" value=\"0\" "
-          "style=\"width:360px\"><span id=\"viewer-label\"></span>"
-          "<button id=\"viewer-front\">camera view</button></div>\n";
+  html +=
+      "<input id=\"viewer-frame\" type=\"range\" min=\"0\" max=\"0\" value=\"0\" "
+      "style=\"width:360px\"><span id=\"viewer-label\"></span>"
+      "<button id=\"viewer-front\">camera view</button></div>\n";
   html += "<div class=\"controls legend\">";
   html += fmt::format(
       "<label><input type=\"checkbox\" data-skeleton=\"0\" checked><span class=\"swatch\" "

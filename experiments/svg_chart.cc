@@ -75,7 +75,8 @@ std::vector<double> NiceTicks(double lo, double hi, int count) {
   }
   // Multiples of the step (not a running sum, which drifts).
   const double first = std::ceil(lo / step - 1e-9);
-  for (double i = first; i * step <= hi + step * 1e-9; i += 1.0) ticks.push_back(i == 0.0 ? 0.0 : i * step);
+  for (double i = first; i * step <= hi + step * 1e-9; i += 1.0)
+    ticks.push_back(i == 0.0 ? 0.0 : i * step);
   return ticks;
 }
 
@@ -114,9 +115,8 @@ std::string LineChartSvg(const LineChart& chart) {
       Num(width),
       Num(height),
       HtmlEscape(chart.title));
-  svg += fmt::format("<text x=\"{}\" y=\"14\" class=\"title\">{}</text>\n",
-                     Num(kLeft),
-                     HtmlEscape(chart.title));
+  svg += fmt::format(
+      "<text x=\"{}\" y=\"14\" class=\"title\">{}</text>\n", Num(kLeft), HtmlEscape(chart.title));
   // Legend: a line of its own under the title, from the left.
   if (chart.legend) {
     double x = kLeft;
@@ -168,9 +168,9 @@ std::string LineChartSvg(const LineChart& chart) {
     const std::string colour = HtmlEscape(s.colour);
     svg += fmt::format("<g class=\"series\" data-name=\"{}\">", HtmlEscape(s.name));
     if (s.lines) {
-      svg += fmt::format(
-          "<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.6\"/>", SeriesPath(s, sx, sy),
-          colour);
+      svg += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.6\"/>",
+                         SeriesPath(s, sx, sy),
+                         colour);
     }
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
@@ -194,10 +194,10 @@ std::string LineChartSvg(const LineChart& chart) {
                      Num((kLeft + width - kRight) / 2),
                      Num(kTop + plot_h + 32),
                      HtmlEscape(chart.x_label));
-  svg += fmt::format(
-      "<text transform=\"translate(14,{}) rotate(-90)\" class=\"ylabel\">{}</text>\n",
-      Num(kTop + plot_h / 2),
-      HtmlEscape(chart.y_label));
+  svg +=
+      fmt::format("<text transform=\"translate(14,{}) rotate(-90)\" class=\"ylabel\">{}</text>\n",
+                  Num(kTop + plot_h / 2),
+                  HtmlEscape(chart.y_label));
   // Tick rows below the axis titles.
   for (size_t r = 0; r < chart.tick_rows.size(); ++r) {
     const ChartTickRow& row = chart.tick_rows[r];
@@ -212,12 +212,11 @@ std::string LineChartSvg(const LineChart& chart) {
       const double top = y0 + 2 + lane_h * static_cast<double>(l);
       for (double x : row.ticks[l].x) {
         if (!std::isfinite(x)) continue;
-        svg += fmt::format(
-            "<rect x=\"{}\" y=\"{}\" width=\"3\" height=\"{}\" fill=\"{}\"/>",
-            Num(sx(x) - 1.5),
-            Num(top),
-            Num(std::max(1.5, lane_h - 0.5)),
-            HtmlEscape(row.ticks[l].colour));
+        svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"3\" height=\"{}\" fill=\"{}\"/>",
+                           Num(sx(x) - 1.5),
+                           Num(top),
+                           Num(std::max(1.5, lane_h - 0.5)),
+                           HtmlEscape(row.ticks[l].colour));
       }
     }
     svg += "\n";

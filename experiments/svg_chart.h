@@ -40,7 +40,7 @@ struct LineChart {
   std::string title;
   std::string x_label;
   std::string y_label;
-  int width_px = 760;  // whole SVG, > 200
+  int width_px = 760;   // whole SVG, > 200
   int height_px = 240;  // plot area plus axes, > 100 (tick rows add below)
   double y_min = 0.0;   // NaN = from the data
   double y_max = 0.0;   // NaN or <= y_min = from the data
