@@ -89,7 +89,7 @@ StatusOr<SweepTable> ReadSweepTable(const fs::path& path) {
     if (csv) {
       cells = SplitCells(line, ',');
     } else {
-      if (line.rfind("|", 0) != 0 || line.find("---") != std::string::npos) continue;
+      if (line.rfind('|', 0) != 0 || line.find("---") != std::string::npos) continue;
       cells = SplitCells(line.substr(1), '|');
     }
     if (header.empty()) {
