@@ -152,8 +152,10 @@ std::string SweepChart(const SweepTable& table) {
     }
   }
   LineChart chart;
-  chart.title =
-      "Tolerance sweep: user inputs against MPJAE (labels: " + std::string(kSweptKey) + ")";
+  // Appended piecewise: GCC 12 reports a false -Wrestrict on `"literal" + std::string&&`.
+  chart.title = "Tolerance sweep: user inputs against MPJAE (labels: ";
+  chart.title += kSweptKey;
+  chart.title += ')';
   chart.x_label = "user inputs";
   chart.y_label = "MPJAE (deg)";
   chart.height_px = 360;

@@ -146,7 +146,9 @@ Status WriteReviewPage(const ReviewPageOptions& options) {
       fs::exists(dir / "contact_sheet.png")
           ? ", <a href=\"contact_sheet.png\">contact_sheet.png</a>"
           : "");
-  html += "<h2>Status per frame</h2>\n" + StatusLegend() + StatusStripSvg(frames);
+  html += "<h2>Status per frame</h2>\n";
+  html += StatusLegend();
+  html += StatusStripSvg(frames);
 
   html += "<h2>Inputs used</h2>\n";
   if (options.inputs_file.empty()) {
