@@ -138,7 +138,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
   SILMOCAP_RETURN_IF_ERROR(WriteRunOutputs(record, options.out_dir));
 
-  // The primary method's solver outputs at the top of the folder (overlays on request).
+  // The primary method's solver outputs at the top of the folder (overlays on request, with the
+  // true skeleton drawn under the estimate).
   for (const ScoredMethod& m : methods) {
     if (m.name != kPrimaryMethod) continue;
     SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> frames,
@@ -149,7 +150,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                                                config.solver,
                                                render.fps,
                                                options.out_dir,
-                                               options.write_overlays));
+                                               options.write_overlays,
+                                               &truth));
   }
 
   result.frames = render.frames;

@@ -24,22 +24,24 @@ cv::Scalar SegmentColour(Segment s) {
 
 // The legend of the colours above, bottom left: every overlay carries it, so an image read on
 // its own (a contact sheet cell, a frame in review.html) still says which side is which.
-void DrawLegend(cv::Mat& m, int thickness) {
+void DrawLegend(cv::Mat& m, int thickness, bool truth) {
   struct Entry {
     const char* label;
     cv::Scalar colour;
   };
   const Entry entries[] = {{"performer's left", SegmentColour(Segment::kLeftUpperArm)},
                            {"right", SegmentColour(Segment::kRightUpperArm)},
-                           {"head, torso", SegmentColour(Segment::kTorso)}};
+                           {"head, torso", SegmentColour(Segment::kTorso)},
+                           {"truth", cv::Scalar(255, 255, 255)}};
+  const int rows = truth ? 4 : 3;
   const double font = 0.4 * thickness;
   const int line_h = 14 * thickness;
-  const int box_h = line_h * 3 + 6 * thickness;
+  const int box_h = line_h * rows + 6 * thickness;
   const int y0 = m.rows - box_h - 4;
   if (y0 < 0 || m.cols < 140 * thickness) return;
   cv::Mat box = m(cv::Rect(4, y0, 130 * thickness, box_h));
   box *= 0.4;  // darken under the text so it reads on any background
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < rows; ++i) {
     const int y = y0 + 3 * thickness + line_h * i + line_h / 2;
     cv::line(m, {10, y}, {10 + 18 * thickness, y}, entries[i].colour, thickness + 1, cv::LINE_AA);
     cv::putText(m,
@@ -55,9 +57,28 @@ void DrawLegend(cv::Mat& m, int thickness) {
 
 }  // namespace
 
+// The true skeleton: white over a dark outline, under the estimate, so both stay legible.
+void DrawTruth(cv::Mat& m, const FrameTruth& truth, int thickness) {
+  for (int pass = 0; pass < 2; ++pass) {
+    const cv::Scalar colour = pass == 0 ? cv::Scalar(0, 0, 0) : cv::Scalar(255, 255, 255);
+    for (int i = 0; i < kNumSegments; ++i) {
+      const Segment s = SegmentAt(i);
+      const glm::dvec2 a = truth.joints2d[Index(ProximalJoint(s))];
+      const glm::dvec2 b = truth.joints2d[Index(DistalJoint(s))];
+      cv::line(m,
+               cv::Point2d(a.x, a.y),
+               cv::Point2d(b.x, b.y),
+               colour,
+               pass == 0 ? thickness + 2 : thickness,
+               cv::LINE_AA);
+    }
+  }
+}
+
 ImageRgb8 DrawOverlay(const ImageRgb8& frame,
                       const ImageGray8& silhouette,
-                      const SolvedFrame& solved) {
+                      const SolvedFrame& solved,
+                      const FrameTruth* truth) {
   ImageRgb8 out = frame;
   if (out.empty()) return out;
   const bool has_mask = silhouette.width == frame.width && silhouette.height == frame.height &&
@@ -73,6 +94,7 @@ ImageRgb8 DrawOverlay(const ImageRgb8& frame,
   }
   cv::Mat m = View(out);
   const int thickness = std::max(1, frame.height / 240);
+  if (truth != nullptr) DrawTruth(m, *truth, thickness);
   if (solved.status != FrameStatus::kNoPerformer && solved.status != FrameStatus::kFailed) {
     for (int i = 0; i < kNumSegments; ++i) {
       const Segment s = SegmentAt(i);
@@ -94,7 +116,7 @@ ImageRgb8 DrawOverlay(const ImageRgb8& frame,
                  cv::LINE_AA);
     }
   }
-  DrawLegend(m, thickness);
+  DrawLegend(m, thickness, truth != nullptr);
   const std::string caption = fmt::format("frame {} {}{}",
                                           solved.frame,
                                           FrameStatusName(solved.status),

@@ -12,10 +12,13 @@ namespace silmocap {
 // The frame with the silhouette (non-zero pixels of `silhouette`, same size as `frame` or empty)
 // tinted green, the model's segments drawn between `solved.joints2d` (performer's left in red,
 // right in blue, torso and head in yellow, the same in every overlay), joints as dots, a legend of
-// those colours (bottom left) and a caption with the frame number and status.
+// those colours (bottom left) and a caption with the frame number and status. With `truth` (the
+// evaluation harness's record of the frame), the true skeleton is drawn first, in white with a
+// dark outline, and named in the legend.
 ImageRgb8 DrawOverlay(const ImageRgb8& frame,
                       const ImageGray8& silhouette,
-                      const SolvedFrame& solved);
+                      const SolvedFrame& solved,
+                      const FrameTruth* truth = nullptr);
 
 // A grid of `tiles` cells of tile_width x tile_height pixels, `columns` per row, filled one cell
 // at a time (so only the sheet itself is held, not the overlays).

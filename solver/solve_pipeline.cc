@@ -219,7 +219,8 @@ Status WriteSolveOutputs(FrameSource& source,
                          const SolverOptions& options,
                          double fps,
                          const std::string& out_dir,
-                         bool write_overlays) {
+                         bool write_overlays,
+                         const std::vector<FrameTruth>* truth) {
   namespace fs = std::filesystem;
   if (solved.empty()) return InvalidArgument("write outputs: no solved frames");
   if (frames.size() != solved.size()) {
@@ -287,7 +288,9 @@ Status WriteSolveOutputs(FrameSource& source,
       SILMOCAP_ASSIGN_OR_RETURN(SilhouetteResult s, sil.extractor->Extract(fg));
       mask = std::move(s.mask);
     }
-    const ImageRgb8 overlay = DrawOverlay(frame, mask, solved[index]);
+    const FrameTruth* frame_truth =
+        truth != nullptr && index < truth->size() ? &(*truth)[index] : nullptr;
+    const ImageRgb8 overlay = DrawOverlay(frame, mask, solved[index], frame_truth);
     SILMOCAP_RETURN_IF_ERROR(
         WritePng((overlay_dir / fmt::format("{:06d}.png", index)).string(), overlay));
     auto it = std::find(tiles.begin(), tiles.end(), solved[index].frame);

@@ -113,13 +113,16 @@ Status WritePosesAndBvh(const std::vector<SolvedFrame>& solved,
                         const std::string& out_dir);
 
 // Writes poses.jsonl, motion.bvh, overlays/NNNNNN.png and contact_sheet.png into `out_dir`
-// (created). Overlays re-read `source` from the start, streaming. Files are written atomically.
+// (created). Overlays re-read `source` from the start, streaming, and draw the true skeleton too
+// when `truth` (one record per frame, the evaluation harness's) is given. Files are written
+// atomically.
 Status WriteSolveOutputs(FrameSource& source,
                          const std::vector<Frame2d>& frames,
                          const std::vector<SolvedFrame>& solved,
                          const SolverOptions& options,
                          double fps,
                          const std::string& out_dir,
-                         bool write_overlays = true);
+                         bool write_overlays = true,
+                         const std::vector<FrameTruth>* truth = nullptr);
 
 }  // namespace silmocap
