@@ -7,8 +7,10 @@
 
 #include "core/file_io.h"
 #include "core/frame_records.h"
+#include "core/image_io.h"
 #include "experiments/html_text.h"
 #include "experiments/run_report_sections.h"
+#include "experiments/skeleton_svg.h"
 
 namespace silmocap {
 namespace fs = std::filesystem;
@@ -185,9 +187,32 @@ Status WriteReviewPage(const ReviewPageOptions& options) {
         FrameStatusName(f.status),
         FrameStatusName(f.status),
         f.fit_score);
-    if (overlays) {
+    // The overlay cropped around the fitted joints (a performer is often small in a real video)
+    // beside the whole frame.
+    StatusOr<ImageInfo> info = overlays ? ReadImageInfo((dir / overlay(i)).string())
+                                        : StatusOr<ImageInfo>(NotFound("no overlays"));
+    if (info.ok()) {
+      const bool fitted = f.status != FrameStatus::kNoPerformer && f.status != FrameStatus::kFailed;
+      const ImageCrop c =
+          fitted ? CropAround({&f.joints2d}, info->width, info->height)
+                 : ImageCrop{
+                       0, 0, static_cast<double>(info->width), static_cast<double>(info->height)};
       html += fmt::format(
-          "<img src=\"{}\" width=\"400\" alt=\"overlay of frame {}\">", overlay(i), f.frame);
+          "<div class=\"pair\"><svg width=\"{:.0f}\" height=\"300\" viewBox=\"{:.1f} {:.1f} "
+          "{:.1f} {:.1f}\"><title>overlay of frame {}, around the performer</title><image "
+          "href=\"{}\" width=\"{}\" height=\"{}\"/></svg><img src=\"{}\" width=\"300\" "
+          "alt=\"overlay of frame {}\"></div>",
+          300.0 * c.w / c.h,
+          c.x,
+          c.y,
+          c.w,
+          c.h,
+          f.frame,
+          overlay(i),
+          info->width,
+          info->height,
+          overlay(i),
+          f.frame);
     }
     html += fmt::format("<ul><li>inputs: {}</li></ul></div>\n",
                         HtmlEscape(in != inputs_at.end() ? DescribeInputs(*in->second) : "none"));

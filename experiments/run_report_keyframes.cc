@@ -20,28 +20,6 @@ namespace {
 
 constexpr double kTileHeightPx = 340.0;  // displayed height of a key frame's crop
 
-// The region of the frame around the performer: every drawn joint (truth and estimates) with a
-// margin, at least a third of the frame high so that a distant performer keeps some context.
-struct Crop {
-  double x = 0, y = 0, w = 1, h = 1;
-};
-Crop CropAround(const std::vector<const std::array<glm::dvec2, kNumJoints>*>& skeletons,
-                int width,
-                int height) {
-  double x0 = width, y0 = height, x1 = 0, y1 = 0;
-  for (const auto* joints : skeletons) {
-    for (const glm::dvec2& p : *joints) {
-      if (!std::isfinite(p.x + p.y)) continue;
-      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
-      x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-    }
-  }
-  if (!(x1 > x0 && y1 > y0)) return {0, 0, static_cast<double>(width), static_cast<double>(height)};
-  const double h = std::max({(y1 - y0) * 1.3, height / 3.0, 8.0});
-  const double w = std::max((x1 - x0) * 1.3, h * 0.75);
-  return {(x0 + x1 - w) / 2, (y0 + y1 - h) / 2, w, h};
-}
-
 const SolvedFrame* FindFrame(const std::vector<SolvedFrame>& poses, int frame) {
   for (const SolvedFrame& f : poses) {
     if (f.frame == frame) return &f;
@@ -105,7 +83,7 @@ StatusOr<std::string> KeyframeStripHtml(const RunReportData& data,
       drawn.push_back(&f->joints2d);
       estimates.emplace_back(&m, f);
     }
-    const Crop c = CropAround(drawn, info.width, info.height);
+    const ImageCrop c = CropAround(drawn, info.width, info.height);
     const double shown_w = kTileHeightPx * c.w / c.h;
     const double stroke = c.h / 150.0;  // about 2 screen pixels at the shown size
     // The crop is the SVG's viewBox over the whole frame: joints stay in image pixels.

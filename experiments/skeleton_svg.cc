@@ -1,5 +1,6 @@
 #include "experiments/skeleton_svg.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -77,6 +78,23 @@ std::string SkeletonSvg(const std::array<glm::dvec2, kNumJoints>& joints_px,
   }
   g += "</g>";
   return g;
+}
+
+ImageCrop CropAround(const std::vector<const std::array<glm::dvec2, kNumJoints>*>& skeletons,
+                     int width,
+                     int height) {
+  double x0 = width, y0 = height, x1 = 0, y1 = 0;
+  for (const auto* joints : skeletons) {
+    for (const glm::dvec2& p : *joints) {
+      if (!std::isfinite(p.x + p.y)) continue;
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
+      x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+  }
+  if (!(x1 > x0 && y1 > y0)) return {0, 0, static_cast<double>(width), static_cast<double>(height)};
+  const double h = std::max({(y1 - y0) * 1.3, height / 3.0, 8.0});
+  const double w = std::max((x1 - x0) * 1.3, h * 0.75);
+  return {(x0 + x1 - w) / 2, (y0 + y1 - h) / 2, w, h};
 }
 
 std::string SideLegendSvg(const std::string& colour) {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
@@ -23,6 +24,17 @@ struct SkeletonSvgStyle {
 std::string SkeletonSvg(const std::array<glm::dvec2, kNumJoints>& joints_px,
                         double scale,
                         const SkeletonSvgStyle& style);
+
+// A region of an image, in pixels.
+struct ImageCrop {
+  double x = 0, y = 0, w = 1, h = 1;
+};
+// The region of a width x height frame around the performer: every finite joint of `skeletons`
+// with a margin, at least a third of the frame high so that a distant performer keeps some
+// context; the whole frame when no joint is finite.
+ImageCrop CropAround(const std::vector<const std::array<glm::dvec2, kNumJoints>*>& skeletons,
+                     int width,
+                     int height);
 
 // A small legend swatch for side styles: "left ── right - -" in `colour`, as inline SVG.
 std::string SideLegendSvg(const std::string& colour);

@@ -110,7 +110,7 @@ ImageRgb8 DrawOverlay(const ImageRgb8& frame,
     for (const glm::dvec2& j : solved.joints2d) {
       cv::circle(m,
                  cv::Point2d(j.x, j.y),
-                 thickness + 2,
+                 thickness + 1,  // small: on a distant performer the dots hid the segments
                  cv::Scalar(255, 255, 255),
                  cv::FILLED,
                  cv::LINE_AA);
