@@ -86,6 +86,124 @@ std::string KeyframeList(const std::vector<int>& key_frames) {
   return list;
 }
 
+// What the sections below read: the solve folder's frames and the inputs used.
+struct Review {
+  fs::path dir;
+  std::vector<SolvedFrame> frames;
+  UserInputs used;
+  std::map<int, const KeyframeInput*> inputs_at;  // into `used`
+  bool overlays = false;                          // overlays/ exists
+  std::vector<int> key_frames;
+};
+
+std::string OverlayPath(size_t index) { return fmt::format("overlays/{:06d}.png", index); }
+
+std::string SummaryHtml(const Review& r) {
+  std::map<FrameStatus, int> counts;
+  for (const SolvedFrame& f : r.frames) ++counts[f.status];
+  return fmt::format(
+      "<p class=\"note\">{} frames: {} ok (fitted), {} interpolated, {} without a performer, {} "
+      "failed; {} key frames. Files: <a href=\"poses.jsonl\">poses.jsonl</a>, "
+      "<a href=\"motion.bvh\">motion.bvh</a>, <a href=\"solve.json\">solve.json</a>{}.</p>\n",
+      r.frames.size(),
+      counts[FrameStatus::kOk],
+      counts[FrameStatus::kInterpolated],
+      counts[FrameStatus::kNoPerformer],
+      counts[FrameStatus::kFailed],
+      r.key_frames.size(),
+      fs::exists(r.dir / "contact_sheet.png")
+          ? ", <a href=\"contact_sheet.png\">contact_sheet.png</a>"
+          : "");
+}
+
+StatusOr<std::string> InputsUsedHtml(const Review& r, const std::string& inputs_file) {
+  if (inputs_file.empty()) {
+    return std::string(
+        "<p>None: every key frame was lifted with the defaults (orientation forward-left, every "
+        "segment's distal end toward the camera). Correct them with an inputs file (below).</p>\n");
+  }
+  SILMOCAP_ASSIGN_OR_RETURN(const std::string text, ReadFileToString(inputs_file));
+  return fmt::format(
+      "<p><code>{}</code>: {} inputs (counted as in the paper's Sec. 4).</p>\n<pre>{}</pre>\n",
+      HtmlEscape(inputs_file),
+      r.used.CountInputs(),
+      HtmlEscape(text));
+}
+
+// A key frame's overlay cropped around the fitted joints (a performer is often small in a real
+// video) beside the whole frame; "" without overlays.
+std::string KeyframeImagesHtml(const Review& r, size_t index) {
+  if (!r.overlays) return "";
+  const SolvedFrame& f = r.frames[index];
+  StatusOr<ImageInfo> info = ReadImageInfo((r.dir / OverlayPath(index)).string());
+  if (!info.ok()) return "";
+  const bool fitted = f.status != FrameStatus::kNoPerformer && f.status != FrameStatus::kFailed;
+  const ImageCrop c =
+      fitted ? CropAround({&f.joints2d}, info->width, info->height)
+             : ImageCrop{0, 0, static_cast<double>(info->width), static_cast<double>(info->height)};
+  return fmt::format(
+      "<div class=\"pair\"><svg width=\"{:.0f}\" height=\"300\" viewBox=\"{:.1f} {:.1f} "
+      "{:.1f} {:.1f}\"><title>overlay of frame {}, around the performer</title><image "
+      "href=\"{}\" width=\"{}\" height=\"{}\"/></svg><img src=\"{}\" width=\"300\" "
+      "alt=\"overlay of frame {}\"></div>",
+      300.0 * c.w / c.h,
+      c.x,
+      c.y,
+      c.w,
+      c.h,
+      f.frame,
+      OverlayPath(index),
+      info->width,
+      info->height,
+      OverlayPath(index),
+      f.frame);
+}
+
+std::string KeyframesHtml(const Review& r) {
+  std::string html =
+      r.overlays ? "<div class=\"legend\"><span><span class=\"swatch\" style=\"background:#e62828"
+                   "\"></span>performer's left</span><span><span class=\"swatch\" "
+                   "style=\"background:#285af0\"></span>right</span><span><span class=\"swatch\" "
+                   "style=\"background:#f0dc1e\"></span>head and torso</span><span><span "
+                   "class=\"swatch\" style=\"background:#66cc66\"></span>silhouette</span></div>\n"
+                 : "<p>No overlays (solved with --no-overlays).</p>\n";
+  html += "<div class=\"strip\">\n";
+  for (size_t i = 0; i < r.frames.size(); ++i) {
+    const SolvedFrame& f = r.frames[i];
+    if (!f.keyframe) continue;
+    const auto in = r.inputs_at.find(f.frame);
+    html += fmt::format(
+        "<div class=\"kf\"><b>frame {}</b> <span class=\"status-{}\">{}</span>, fit score {:.3f}",
+        f.frame,
+        FrameStatusName(f.status),
+        FrameStatusName(f.status),
+        f.fit_score);
+    html += KeyframeImagesHtml(r, i);
+    html += fmt::format("<ul><li>inputs: {}</li></ul></div>\n",
+                        HtmlEscape(in != r.inputs_at.end() ? DescribeInputs(*in->second) : "none"));
+  }
+  html += "</div>\n";
+  return html;
+}
+
+std::string EveryFrameHtml(const Review& r) {
+  if (!r.overlays) return "";
+  std::string html = "<h2>Every frame</h2>\n<div class=\"frames\">\n";
+  for (size_t i = 0; i < r.frames.size(); ++i) {
+    const SolvedFrame& f = r.frames[i];
+    html += fmt::format(
+        "<figure id=\"f{0}\"{1}><img src=\"{2}\" loading=\"lazy\" alt=\"frame {0}\">"
+        "<figcaption>{0} <span class=\"status-{3}\">{3}</span>{4}</figcaption></figure>\n",
+        f.frame,
+        f.keyframe ? " class=\"key\"" : "",
+        OverlayPath(i),
+        FrameStatusName(f.status),
+        f.keyframe ? " key" : "");
+  }
+  html += "</div>\n";
+  return html;
+}
+
 }  // namespace
 
 std::string ExampleInputsYaml(const UserInputs& used, const std::vector<int>& key_frames) {
@@ -113,112 +231,31 @@ std::string ExampleInputsYaml(const UserInputs& used, const std::vector<int>& ke
 }
 
 Status WriteReviewPage(const ReviewPageOptions& options) {
-  const fs::path dir(options.solve_dir);
-  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> frames,
-                            ReadPosesFile((dir / "poses.jsonl").string()));
-  UserInputs used;
+  Review r;
+  r.dir = options.solve_dir;
+  SILMOCAP_ASSIGN_OR_RETURN(r.frames, ReadPosesFile((r.dir / "poses.jsonl").string()));
   if (!options.inputs_file.empty()) {
-    SILMOCAP_ASSIGN_OR_RETURN(used, UserInputs::ReadYaml(options.inputs_file));
+    SILMOCAP_ASSIGN_OR_RETURN(r.used, UserInputs::ReadYaml(options.inputs_file));
   }
-  std::vector<int> key_frames;
-  std::map<FrameStatus, int> counts;
-  for (const SolvedFrame& f : frames) {
-    if (f.keyframe) key_frames.push_back(f.frame);
-    ++counts[f.status];
+  for (const KeyframeInput& e : r.used.entries()) r.inputs_at[e.frame] = &e;
+  for (const SolvedFrame& f : r.frames) {
+    if (f.keyframe) r.key_frames.push_back(f.frame);
   }
-  const std::string example = ExampleInputsYaml(used, key_frames);
-  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic((dir / "inputs_example.yaml").string(), example));
-  const bool overlays = fs::exists(dir / "overlays");
-  auto overlay = [](size_t index) { return fmt::format("overlays/{:06d}.png", index); };
-  std::map<int, const KeyframeInput*> inputs_at;
-  for (const KeyframeInput& e : used.entries()) inputs_at[e.frame] = &e;
+  r.overlays = fs::exists(r.dir / "overlays");
+  const std::string example = ExampleInputsYaml(r.used, r.key_frames);
+  SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic((r.dir / "inputs_example.yaml").string(), example));
 
   std::string html = HtmlPageStart("silmocap review: " + options.input);
   html += fmt::format("<h1>Review: {}</h1>\n", HtmlEscape(options.input));
-  html += fmt::format(
-      "<p class=\"note\">{} frames: {} ok (fitted), {} interpolated, {} without a performer, {} "
-      "failed; {} key frames. Files: <a href=\"poses.jsonl\">poses.jsonl</a>, "
-      "<a href=\"motion.bvh\">motion.bvh</a>, <a href=\"solve.json\">solve.json</a>{}.</p>\n",
-      frames.size(),
-      counts[FrameStatus::kOk],
-      counts[FrameStatus::kInterpolated],
-      counts[FrameStatus::kNoPerformer],
-      counts[FrameStatus::kFailed],
-      key_frames.size(),
-      fs::exists(dir / "contact_sheet.png")
-          ? ", <a href=\"contact_sheet.png\">contact_sheet.png</a>"
-          : "");
+  html += SummaryHtml(r);
   html += "<h2>Status per frame</h2>\n";
   html += StatusLegend();
-  html += StatusStripSvg(frames);
-
+  html += StatusStripSvg(r.frames);
   html += "<h2>Inputs used</h2>\n";
-  if (options.inputs_file.empty()) {
-    html +=
-        "<p>None: every key frame was lifted with the defaults (orientation forward-left, every "
-        "segment's distal end toward the camera). Correct them with an inputs file (below).</p>\n";
-  } else {
-    SILMOCAP_ASSIGN_OR_RETURN(const std::string text, ReadFileToString(options.inputs_file));
-    html += fmt::format(
-        "<p><code>{}</code>: {} inputs (counted as in the paper's Sec. 4).</p>\n"
-        "<pre>{}</pre>\n",
-        HtmlEscape(options.inputs_file),
-        used.CountInputs(),
-        HtmlEscape(text));
-  }
-
+  SILMOCAP_ASSIGN_OR_RETURN(const std::string used, InputsUsedHtml(r, options.inputs_file));
+  html += used;
   html += "<h2>Key frames</h2>\n";
-  html += overlays
-              ? "<div class=\"legend\"><span><span class=\"swatch\" style=\"background:#e62828"
-                "\"></span>performer's left</span><span><span class=\"swatch\" "
-                "style=\"background:#285af0\"></span>right</span><span><span class=\"swatch\" "
-                "style=\"background:#f0dc1e\"></span>head and torso</span><span><span "
-                "class=\"swatch\" style=\"background:#66cc66\"></span>silhouette</span></div>\n"
-              : "<p>No overlays (solved with --no-overlays).</p>\n";
-  html += "<div class=\"strip\">\n";
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const SolvedFrame& f = frames[i];
-    if (!f.keyframe) continue;
-    const auto in = inputs_at.find(f.frame);
-    html += fmt::format(
-        "<div class=\"kf\"><b>frame {}</b> <span class=\"status-{}\">{}</span>, fit "
-        "score {:.3f}",
-        f.frame,
-        FrameStatusName(f.status),
-        FrameStatusName(f.status),
-        f.fit_score);
-    // The overlay cropped around the fitted joints (a performer is often small in a real video)
-    // beside the whole frame.
-    StatusOr<ImageInfo> info = overlays ? ReadImageInfo((dir / overlay(i)).string())
-                                        : StatusOr<ImageInfo>(NotFound("no overlays"));
-    if (info.ok()) {
-      const bool fitted = f.status != FrameStatus::kNoPerformer && f.status != FrameStatus::kFailed;
-      const ImageCrop c =
-          fitted ? CropAround({&f.joints2d}, info->width, info->height)
-                 : ImageCrop{
-                       0, 0, static_cast<double>(info->width), static_cast<double>(info->height)};
-      html += fmt::format(
-          "<div class=\"pair\"><svg width=\"{:.0f}\" height=\"300\" viewBox=\"{:.1f} {:.1f} "
-          "{:.1f} {:.1f}\"><title>overlay of frame {}, around the performer</title><image "
-          "href=\"{}\" width=\"{}\" height=\"{}\"/></svg><img src=\"{}\" width=\"300\" "
-          "alt=\"overlay of frame {}\"></div>",
-          300.0 * c.w / c.h,
-          c.x,
-          c.y,
-          c.w,
-          c.h,
-          f.frame,
-          overlay(i),
-          info->width,
-          info->height,
-          overlay(i),
-          f.frame);
-    }
-    html += fmt::format("<ul><li>inputs: {}</li></ul></div>\n",
-                        HtmlEscape(in != inputs_at.end() ? DescribeInputs(*in->second) : "none"));
-  }
-  html += "</div>\n";
-
+  html += KeyframesHtml(r);
   html += "<h2>Example inputs file</h2>\n";
   html += fmt::format(
       "<p>Prefilled with the key frames (and the inputs used): <a href=\"inputs_example.yaml\">"
@@ -226,26 +263,11 @@ Status WriteReviewPage(const ReviewPageOptions& options) {
       "--out {} --keyframes list:{} --inputs inputs.yaml</pre>\n<pre>{}</pre>\n",
       HtmlEscape(options.input),
       HtmlEscape(options.solve_dir),
-      KeyframeList(key_frames),
+      KeyframeList(r.key_frames),
       HtmlEscape(example));
-
-  if (overlays) {
-    html += "<h2>Every frame</h2>\n<div class=\"frames\">\n";
-    for (size_t i = 0; i < frames.size(); ++i) {
-      const SolvedFrame& f = frames[i];
-      html += fmt::format(
-          "<figure id=\"f{0}\"{1}><img src=\"{2}\" loading=\"lazy\" alt=\"frame {0}\">"
-          "<figcaption>{0} <span class=\"status-{3}\">{3}</span>{4}</figcaption></figure>\n",
-          f.frame,
-          f.keyframe ? " class=\"key\"" : "",
-          overlay(i),
-          FrameStatusName(f.status),
-          f.keyframe ? " key" : "");
-    }
-    html += "</div>\n";
-  }
+  html += EveryFrameHtml(r);
   html += HtmlPageEnd();
-  return WriteFileAtomic((dir / "review.html").string(), html);
+  return WriteFileAtomic((r.dir / "review.html").string(), html);
 }
 
 }  // namespace silmocap

@@ -80,11 +80,144 @@ std::vector<double> NiceTicks(double lo, double hi, int count) {
   return ticks;
 }
 
+namespace {
+
+// The plot area and its scales, shared by the pieces below.
+struct Layout {
+  double width = 0.0;   // the whole SVG
+  double plot_h = 0.0;  // the plot area's height
+  Scale sx{0, 1, 0, 1};
+  Scale sy{0, 1, 0, 1};
+};
+
+std::string LegendSvg(const LineChart& chart) {
+  // A line of its own under the title, from the left.
+  std::string svg;
+  double x = kLeft;
+  for (const ChartSeries& s : chart.series) {
+    svg += fmt::format(
+        "<rect x=\"{}\" y=\"24\" width=\"12\" height=\"4\" fill=\"{}\"/>"
+        "<text x=\"{}\" y=\"30\" class=\"legend\">{}</text>\n",
+        Num(x),
+        HtmlEscape(s.colour),
+        Num(x + 16),
+        HtmlEscape(s.name));
+    x += 6.5 * static_cast<double>(s.name.size()) + 30.0;
+  }
+  return svg;
+}
+
+// Grid, tick labels, the plot's frame, the vertical lines and the axis titles.
+std::string AxesSvg(const LineChart& chart,
+                    const Layout& l,
+                    const std::vector<double>& xticks,
+                    const std::vector<double>& yticks) {
+  std::string svg;
+  for (double t : yticks) {
+    svg += fmt::format(
+        "<line x1=\"{0}\" x2=\"{1}\" y1=\"{2}\" y2=\"{2}\" class=\"grid\"/>"
+        "<text x=\"{3}\" y=\"{4}\" class=\"ytick\">{5}</text>\n",
+        Num(kLeft),
+        Num(l.width - kRight),
+        Num(l.sy(t)),
+        Num(kLeft - 4),
+        Num(l.sy(t) + 4),
+        TickLabel(t, yticks.size() > 1 ? yticks[1] - yticks[0] : 1.0));
+  }
+  for (double t : xticks) {
+    svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"xtick\">{}</text>\n",
+                       Num(l.sx(t)),
+                       Num(kTop + l.plot_h + 14),
+                       TickLabel(t, xticks.size() > 1 ? xticks[1] - xticks[0] : 1.0));
+  }
+  svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" class=\"frame\"/>\n",
+                     Num(kLeft),
+                     Num(kTop),
+                     Num(l.width - kLeft - kRight),
+                     Num(l.plot_h));
+  for (const ChartVLine& v : chart.vlines) {
+    svg += fmt::format(
+        "<line x1=\"{0}\" x2=\"{0}\" y1=\"{1}\" y2=\"{2}\" stroke=\"{3}\" class=\"vline\"/>\n",
+        Num(l.sx(v.x)),
+        Num(kTop),
+        Num(kTop + l.plot_h),
+        HtmlEscape(v.colour));
+  }
+  svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"xlabel\">{}</text>\n",
+                     Num((kLeft + l.width - kRight) / 2),
+                     Num(kTop + l.plot_h + 32),
+                     HtmlEscape(chart.x_label));
+  svg +=
+      fmt::format("<text transform=\"translate(14,{}) rotate(-90)\" class=\"ylabel\">{}</text>\n",
+                  Num(kTop + l.plot_h / 2),
+                  HtmlEscape(chart.y_label));
+  return svg;
+}
+
+// One series: its line, then its points and their labels.
+std::string SeriesSvg(const ChartSeries& s, const Layout& l) {
+  const std::string colour = HtmlEscape(s.colour);
+  std::string svg = fmt::format("<g class=\"series\" data-name=\"{}\">", HtmlEscape(s.name));
+  if (s.lines) {
+    svg += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.6\"/>",
+                       SeriesPath(s, l.sx, l.sy),
+                       colour);
+  }
+  for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+    if (s.points) {
+      svg += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"{}\"/>",
+                         Num(l.sx(s.x[i])),
+                         Num(l.sy(s.y[i])),
+                         colour);
+    }
+    if (i < s.point_labels.size() && !s.point_labels[i].empty()) {
+      svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"plabel\">{}</text>",
+                         Num(l.sx(s.x[i]) + 5),
+                         Num(l.sy(s.y[i]) - 5),
+                         HtmlEscape(s.point_labels[i]));
+    }
+  }
+  svg += "</g>\n";
+  return svg;
+}
+
+// The tick rows below the axis titles: one row per kind, one lane per series of ticks.
+std::string TickRowsSvg(const LineChart& chart, const Layout& l) {
+  std::string svg;
+  for (size_t r = 0; r < chart.tick_rows.size(); ++r) {
+    const ChartTickRow& row = chart.tick_rows[r];
+    const double y0 = kTop + l.plot_h + kBottom + kTickRowPx * static_cast<double>(r);
+    svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"rowlabel\">{}</text>",
+                       Num(kLeft - 4),
+                       Num(y0 + 11),
+                       HtmlEscape(row.label));
+    const double lanes = std::max<size_t>(1, row.ticks.size());
+    const double lane_h = (kTickRowPx - 4) / lanes;
+    for (size_t lane = 0; lane < row.ticks.size(); ++lane) {
+      const double top = y0 + 2 + lane_h * static_cast<double>(lane);
+      for (double x : row.ticks[lane].x) {
+        if (!std::isfinite(x)) continue;
+        svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"3\" height=\"{}\" fill=\"{}\"/>",
+                           Num(l.sx(x) - 1.5),
+                           Num(top),
+                           Num(std::max(1.5, lane_h - 0.5)),
+                           HtmlEscape(row.ticks[lane].colour));
+      }
+    }
+    svg += "\n";
+  }
+  return svg;
+}
+
+}  // namespace
+
 std::string LineChartSvg(const LineChart& chart) {
-  const double width = std::max(200, chart.width_px);
-  const double plot_h = std::max(100, chart.height_px) - kTop - kBottom;
-  const double rows_h = kTickRowPx * static_cast<double>(chart.tick_rows.size());
-  const double height = kTop + plot_h + kBottom + rows_h;
+  Layout l;
+  l.width = std::max(200, chart.width_px);
+  l.plot_h = std::max(100, chart.height_px) - kTop - kBottom;
+  const double height =
+      kTop + l.plot_h + kBottom + kTickRowPx * static_cast<double>(chart.tick_rows.size());
 
   Range xr, yr;
   for (const ChartSeries& s : chart.series) {
@@ -106,121 +239,21 @@ std::string LineChartSvg(const LineChart& chart) {
   }
   const std::vector<double> yticks = NiceTicks(yr.lo, yr.hi, 5);
   if (!yticks.empty()) yr.hi = std::max(yr.hi, yticks.back());
-  const Scale sx{xr.lo, xr.hi, kLeft, width - kRight};
-  const Scale sy{yr.lo, yr.hi, kTop + plot_h, kTop};
+  l.sx = Scale{xr.lo, xr.hi, kLeft, l.width - kRight};
+  l.sy = Scale{yr.lo, yr.hi, kTop + l.plot_h, kTop};
 
   std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart\" width=\"{0}\" height=\"{1}\" "
       "viewBox=\"0 0 {0} {1}\" role=\"img\" aria-label=\"{2}\">\n",
-      Num(width),
+      Num(l.width),
       Num(height),
       HtmlEscape(chart.title));
   svg += fmt::format(
       "<text x=\"{}\" y=\"14\" class=\"title\">{}</text>\n", Num(kLeft), HtmlEscape(chart.title));
-  // Legend: a line of its own under the title, from the left.
-  if (chart.legend) {
-    double x = kLeft;
-    for (const ChartSeries& s : chart.series) {
-      svg += fmt::format(
-          "<rect x=\"{}\" y=\"24\" width=\"12\" height=\"4\" fill=\"{}\"/>"
-          "<text x=\"{}\" y=\"30\" class=\"legend\">{}</text>\n",
-          Num(x),
-          HtmlEscape(s.colour),
-          Num(x + 16),
-          HtmlEscape(s.name));
-      x += 6.5 * static_cast<double>(s.name.size()) + 30.0;
-    }
-  }
-  // Grid and y axis.
-  for (double t : yticks) {
-    svg += fmt::format(
-        "<line x1=\"{0}\" x2=\"{1}\" y1=\"{2}\" y2=\"{2}\" class=\"grid\"/>"
-        "<text x=\"{3}\" y=\"{4}\" class=\"ytick\">{5}</text>\n",
-        Num(kLeft),
-        Num(width - kRight),
-        Num(sy(t)),
-        Num(kLeft - 4),
-        Num(sy(t) + 4),
-        TickLabel(t, yticks.size() > 1 ? yticks[1] - yticks[0] : 1.0));
-  }
-  const std::vector<double> xticks = NiceTicks(xr.lo, xr.hi, 8);
-  for (double t : xticks) {
-    svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"xtick\">{}</text>\n",
-                       Num(sx(t)),
-                       Num(kTop + plot_h + 14),
-                       TickLabel(t, xticks.size() > 1 ? xticks[1] - xticks[0] : 1.0));
-  }
-  svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" class=\"frame\"/>\n",
-                     Num(kLeft),
-                     Num(kTop),
-                     Num(width - kLeft - kRight),
-                     Num(plot_h));
-  for (const ChartVLine& v : chart.vlines) {
-    svg += fmt::format(
-        "<line x1=\"{0}\" x2=\"{0}\" y1=\"{1}\" y2=\"{2}\" stroke=\"{3}\" class=\"vline\"/>\n",
-        Num(sx(v.x)),
-        Num(kTop),
-        Num(kTop + plot_h),
-        HtmlEscape(v.colour));
-  }
-  // Series: lines, then points and their labels.
-  for (const ChartSeries& s : chart.series) {
-    const std::string colour = HtmlEscape(s.colour);
-    svg += fmt::format("<g class=\"series\" data-name=\"{}\">", HtmlEscape(s.name));
-    if (s.lines) {
-      svg += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.6\"/>",
-                         SeriesPath(s, sx, sy),
-                         colour);
-    }
-    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      if (s.points) {
-        svg += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"{}\"/>",
-                           Num(sx(s.x[i])),
-                           Num(sy(s.y[i])),
-                           colour);
-      }
-      if (i < s.point_labels.size() && !s.point_labels[i].empty()) {
-        svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"plabel\">{}</text>",
-                           Num(sx(s.x[i]) + 5),
-                           Num(sy(s.y[i]) - 5),
-                           HtmlEscape(s.point_labels[i]));
-      }
-    }
-    svg += "</g>\n";
-  }
-  // Axis titles.
-  svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"xlabel\">{}</text>\n",
-                     Num((kLeft + width - kRight) / 2),
-                     Num(kTop + plot_h + 32),
-                     HtmlEscape(chart.x_label));
-  svg +=
-      fmt::format("<text transform=\"translate(14,{}) rotate(-90)\" class=\"ylabel\">{}</text>\n",
-                  Num(kTop + plot_h / 2),
-                  HtmlEscape(chart.y_label));
-  // Tick rows below the axis titles.
-  for (size_t r = 0; r < chart.tick_rows.size(); ++r) {
-    const ChartTickRow& row = chart.tick_rows[r];
-    const double y0 = kTop + plot_h + kBottom + kTickRowPx * static_cast<double>(r);
-    svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"rowlabel\">{}</text>",
-                       Num(kLeft - 4),
-                       Num(y0 + 11),
-                       HtmlEscape(row.label));
-    const double lanes = std::max<size_t>(1, row.ticks.size());
-    for (size_t l = 0; l < row.ticks.size(); ++l) {
-      const double lane_h = (kTickRowPx - 4) / lanes;
-      const double top = y0 + 2 + lane_h * static_cast<double>(l);
-      for (double x : row.ticks[l].x) {
-        if (!std::isfinite(x)) continue;
-        svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"3\" height=\"{}\" fill=\"{}\"/>",
-                           Num(sx(x) - 1.5),
-                           Num(top),
-                           Num(std::max(1.5, lane_h - 0.5)),
-                           HtmlEscape(row.ticks[l].colour));
-      }
-    }
-    svg += "\n";
-  }
+  if (chart.legend) svg += LegendSvg(chart);
+  svg += AxesSvg(chart, l, NiceTicks(xr.lo, xr.hi, 8), yticks);
+  for (const ChartSeries& s : chart.series) svg += SeriesSvg(s, l);
+  svg += TickRowsSvg(chart, l);
   svg += "</svg>\n";
   return svg;
 }
