@@ -229,13 +229,14 @@ std::string LineChartSvg(const LineChart& chart) {
   if (std::isfinite(chart.y_max) && chart.y_max > yr.lo) yr.hi = chart.y_max;
   xr.Settle();
   yr.Settle();
-  // Scatter plots get a margin on x, so that the outermost points and their labels show.
+  // Scatter plots get margins, so that the outermost points and their labels show.
   bool any_points = false;
   for (const ChartSeries& s : chart.series) any_points |= s.points;
   if (any_points) {
     const double pad = 0.04 * (xr.hi - xr.lo);
     xr.lo -= pad;
     xr.hi += pad;
+    yr.hi += 0.06 * (yr.hi - yr.lo);  // and headroom for the top point's label
   }
   const std::vector<double> yticks = NiceTicks(yr.lo, yr.hi, 5);
   if (!yticks.empty()) yr.hi = std::max(yr.hi, yticks.back());
