@@ -140,9 +140,12 @@
   }
   function tick(now) {
     if (!playing) return;
-    if (now - last >= 1000 / data.fps) {
-      index = (index + 1) % data.frames.length;
-      last = now;
+    // Steps by the frames due since the last one drawn, so that playback keeps the clip's rate
+    // even where drawing is slower than a frame (software WebGL).
+    const steps = Math.floor((now - last) * data.fps / 1000);
+    if (steps > 0) {
+      index = (index + steps) % data.frames.length;
+      last += steps * 1000 / data.fps;
       draw();
     }
     requestAnimationFrame(tick);
