@@ -1,5 +1,6 @@
 #include "experiments/review_html.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -159,23 +160,47 @@ std::string KeyframeImagesHtml(const Review& r, size_t index) {
       f.frame);
 }
 
+// The key frames in order of their fit score, lowest first: a low similarity (Eq. 3) is where a
+// fit most likely went wrong, so where a correction pays most.
+std::string WorstFitsHtml(const Review& r) {
+  std::vector<const SolvedFrame*> keys;
+  for (const SolvedFrame& f : r.frames) {
+    if (f.keyframe) keys.push_back(&f);
+  }
+  if (keys.empty()) return "<p>No key frames.</p>\n";
+  std::stable_sort(keys.begin(), keys.end(), [](const SolvedFrame* a, const SolvedFrame* b) {
+    return a->fit_score < b->fit_score;
+  });
+  std::string html = "<p>Key frames by fit score, lowest (most worth checking) first:";
+  for (const SolvedFrame* f : keys) {
+    html += fmt::format(
+        " <a href=\"#key-{0}\">{0}</a> ({1:.2f}{2})",
+        f->frame,
+        f->fit_score,
+        f->status == FrameStatus::kOk ? "" : fmt::format(", {}", FrameStatusName(f->status)));
+  }
+  html += ".</p>\n";
+  return html;
+}
+
 std::string KeyframesHtml(const Review& r) {
-  std::string html =
-      r.overlays ? "<div class=\"legend\"><span><span class=\"swatch\" style=\"background:#e62828"
-                   "\"></span>performer's left</span><span><span class=\"swatch\" "
-                   "style=\"background:#285af0\"></span>right</span><span><span class=\"swatch\" "
-                   "style=\"background:#f0dc1e\"></span>head and torso</span><span><span "
-                   "class=\"swatch\" style=\"background:#66cc66\"></span>silhouette</span></div>\n"
-                 : "<p>No overlays (solved with --no-overlays).</p>\n";
+  std::string html = WorstFitsHtml(r);
+  html += r.overlays
+              ? "<div class=\"legend\"><span><span class=\"swatch\" style=\"background:#e62828"
+                "\"></span>performer's left</span><span><span class=\"swatch\" "
+                "style=\"background:#285af0\"></span>right</span><span><span class=\"swatch\" "
+                "style=\"background:#f0dc1e\"></span>head and torso</span><span><span "
+                "class=\"swatch\" style=\"background:#66cc66\"></span>silhouette</span></div>\n"
+              : "<p>No overlays (solved with --no-overlays).</p>\n";
   html += "<div class=\"strip\">\n";
   for (size_t i = 0; i < r.frames.size(); ++i) {
     const SolvedFrame& f = r.frames[i];
     if (!f.keyframe) continue;
     const auto in = r.inputs_at.find(f.frame);
     html += fmt::format(
-        "<div class=\"kf\"><b>frame {}</b> <span class=\"status-{}\">{}</span>, fit score {:.3f}",
+        "<div class=\"kf\" id=\"key-{0}\"><b>frame {0}</b> <span class=\"status-{1}\">{1}</span>, "
+        "fit score {2:.3f}",
         f.frame,
-        FrameStatusName(f.status),
         FrameStatusName(f.status),
         f.fit_score);
     html += KeyframeImagesHtml(r, i);
