@@ -5,6 +5,8 @@ silmocap_add_library(silmocap_experiments
     build_info.cc
     config.cc
     gate.cc
+    html_text.cc
+    index_html.cc
     method_ours.cc
     method_ours_auto.cc
     method_paper.cc
@@ -13,13 +15,21 @@ silmocap_add_library(silmocap_experiments
     render_cache.cc
     performer_audit.cc
     report.cc
+    review_html.cc
     run_experiment.cc
     run_methods.cc
     run_outputs.cc
+    run_report.cc
+    run_report_charts.cc
+    run_report_data.cc
+    run_report_keyframes.cc
+    run_report_viewer.cc
     scored_2d_pass.cc
+    skeleton_svg.cc
     subprocess.cc
     sweep.cc
     sweep_local.cc
+    svg_chart.cc
     taylor_baseline.cc
   DEPS silmocap_core silmocap_synth silmocap_solver silmocap_eval
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json
@@ -49,7 +59,7 @@ target_link_libraries(performer_audit PRIVATE silmocap_experiments silmocap_warn
 set_target_properties(performer_audit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 silmocap_add_test(silmocap_experiments_test
-  SRCS config_test.cc option_tables_test.cc
+  SRCS config_test.cc option_tables_test.cc report_pages_test.cc
   DEPS silmocap_experiments yaml-cpp nlohmann_json::nlohmann_json
 )
 silmocap_add_benchmark(pipeline_bench

@@ -30,9 +30,13 @@ struct RunSummary {
 // Errors: missing folder or summary.json, malformed JSON (naming the file).
 StatusOr<RunSummary> ReadRunSummary(const std::string& run_dir);
 
-// The accuracy table as Markdown: one row per run x method (ours automatic, ours with the
-// simulated user, Taylor baseline) with user inputs, ratio to Taylor, 2D error, MPJAE, PA-MPJPE,
-// time per frame and the paper's published counts; `command` is stated at the top.
+// The methods of a run (those with methods.<name>.inputs): the known ones in the tables' order
+// (paper_auto, paper, ours_auto, ours, taylor), then any other by name.
+std::vector<std::string> RunMethodNames(const RunSummary& s);
+
+// The accuracy table as Markdown: one row per run x method (RunMethodNames) with user inputs, ratio
+// to Taylor, 2D error, MPJAE, PA-MPJPE, time per frame and the paper's published counts; `command`
+// is stated at the top.
 StatusOr<std::string> MakeAccuracyTable(const std::vector<std::string>& run_dirs,
                                         const std::string& command);
 

@@ -11,6 +11,7 @@
 #include "eval/simulated_user.h"
 #include "experiments/run_method.h"
 #include "experiments/run_outputs.h"
+#include "experiments/run_report.h"
 #include "experiments/scored_2d_pass.h"
 #include "solver/frame_source.h"
 #include "synth/sequence_file.h"
@@ -141,7 +142,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
   SILMOCAP_RETURN_IF_ERROR(WriteRunOutputs(record, options.out_dir));
 
-  // The primary method's solver outputs at the top of the folder (overlays on request).
+  // The primary method's solver outputs at the top of the folder (overlays on request, with the
+  // true skeleton drawn under the estimate).
   for (const ScoredMethod& m : methods) {
     if (m.name != kPrimaryMethod) continue;
     SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> frames,
@@ -152,7 +154,8 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                                                config.solver,
                                                render.fps,
                                                options.out_dir,
-                                               options.write_overlays));
+                                               options.write_overlays,
+                                               &truth));
   }
 
   result.frames = render.frames;
@@ -164,6 +167,14 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
                               m.metrics.keyframes.mpjae_deg.mean});
   }
   result.input_ratio = RunInputRatio(methods);
+  // The report reads back the files just written, so that it shows what the folder holds.
+  if (options.write_report) {
+    SILMOCAP_ASSIGN_OR_RETURN(const RunReportSummary report,
+                              WriteRunReport({options.out_dir, result.render_dir, source}));
+    result.report_page = report.page;
+    result.time_report_s = report.time_s;
+  }
+  result.time_total_s = MsSince(start) / 1000.0;
   return result;
 }
 

@@ -31,7 +31,7 @@ constexpr const char* kTmpSuffix = ".tmp";
 const std::vector<std::string>& RowMetrics() {
   static const std::vector<std::string> metrics = [] {
     std::vector<std::string> m = {"frames", "keyframes", "input_ratio"};
-    for (const char* method : {"ours", "ours_auto", "taylor"}) {
+    for (const char* method : {"paper_auto", "paper", "ours_auto", "ours", "taylor"}) {
       for (const char* metric : {"inputs",
                                  "mpjae_deg.mean",
                                  "keyframes.mpjae_deg.mean",
@@ -42,7 +42,7 @@ const std::vector<std::string>& RowMetrics() {
         m.push_back(fmt::format("methods.{}.{}", method, metric));
       }
     }
-    m.push_back("methods.ours.silhouette_iou.mean");
+    m.push_back("methods.paper.silhouette_iou.mean");
     return m;
   }();
   return metrics;
@@ -285,7 +285,15 @@ StatusOr<SweepResult> RunSweep(const SweepSpec& spec, const SweepOptions& option
     t.plan = p;
     t.out_dir = p->run_dir + kTmpSuffix;
     t.log_path = (fs::path(options.out_dir) / "logs" / (p->hash + ".log")).string();
-    t.argv = {binary, "run", p->config_path, "--out", t.out_dir, "--quiet", "--cache", cache};
+    t.argv = {binary,
+              "run",
+              p->config_path,
+              "--out",
+              t.out_dir,
+              "--quiet",
+              "--no-report",  // one report per sweep point would be mostly copies of three.js
+              "--cache",
+              cache};
     fs::remove_all(t.out_dir, ec);  // a leftover from a killed sweep: redo the run from scratch
     tasks.push_back(std::move(t));
   }
@@ -382,9 +390,9 @@ Status AggregateSweep(const SweepSpec& spec, const std::string& out_dir) {
                                out_dir);
   for (const std::string& k : swept) md += " " + k + " |";
   md +=
-      " ours inputs | ours MPJAE (deg) | ours 2D err (% h) | taylor MPJAE (deg) | "
-      "time/frame (ms) |\n|---|";
-  for (size_t i = 0; i < swept.size() + 5; ++i) md += "---:|";
+      " paper inputs | paper MPJAE (deg) | ours inputs | ours MPJAE (deg) | ours 2D err (% h) | "
+      "taylor MPJAE (deg) | time/frame (ms) |\n|---|";
+  for (size_t i = 0; i < swept.size() + 7; ++i) md += "---:|";
   md += "\n";
   auto metric = [](const Row& r, const std::string& name) {
     const auto& names = RowMetrics();
@@ -409,7 +417,9 @@ Status AggregateSweep(const SweepSpec& spec, const std::string& out_dir) {
     csv += "\n";
     md += "| " + r.sequence + " |";
     for (const std::string& v : r.swept_values) md += " " + v + " |";
-    md += fmt::format(" {} | {} | {} | {} | {} |\n",
+    md += fmt::format(" {} | {} | {} | {} | {} | {} | {} |\n",
+                      fixed(metric(r, "methods.paper.inputs"), 0),
+                      fixed(metric(r, "methods.paper.mpjae_deg.mean"), 2),
                       fixed(metric(r, "methods.ours.inputs"), 0),
                       fixed(metric(r, "methods.ours.mpjae_deg.mean"), 2),
                       fixed(metric(r, "methods.ours.joint2d_err_pct_height.median"), 2),
