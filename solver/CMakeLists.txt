@@ -75,6 +75,6 @@ silmocap_add_test(silmocap_solver_test
   DEPS silmocap_solver ${OpenCV_LIBS} nlohmann_json::nlohmann_json
 )
 silmocap_add_benchmark(silmocap_solver_bench
-  SRCS fit2d_bench.cc segmentation_bench.cc
+  SRCS fit2d_bench.cc segmentation_bench.cc sequence_bench.cc
   DEPS silmocap_solver ${OpenCV_LIBS}
 )

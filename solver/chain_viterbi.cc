@@ -20,33 +20,6 @@ glm::dvec2 Dir(double a_deg) {
   return {std::cos(a_deg * M_PI / 180.0), -std::sin(a_deg * M_PI / 180.0)};
 }
 
-// Distance from point p to the segment [a, b].
-double DistanceToSegment(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b) {
-  const glm::dvec2 ab = b - a;
-  const double len2 = glm::dot(ab, ab);
-  const double u = len2 > 1e-12 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return glm::length(p - (a + u * ab));
-}
-
-// The fraction of the chain's axis (sampled) that lies inside the other limb's rectangles.
-double OverlapFraction(const std::vector<ModelRect>& chain, const std::vector<ModelRect>& other) {
-  constexpr int kSamples = 8;
-  int inside = 0, total = 0;
-  for (const ModelRect& r : chain) {
-    for (int k = 0; k < kSamples; ++k) {
-      const glm::dvec2 p = r.a + (k + 0.5) / kSamples * (r.b - r.a);
-      ++total;
-      for (const ModelRect& o : other) {
-        if (DistanceToSegment(p, o.a, o.b) < 0.5 * o.width_px) {
-          ++inside;
-          break;
-        }
-      }
-    }
-  }
-  return total > 0 ? static_cast<double>(inside) / total : 0.0;
-}
-
 // One frame's cost of every state k = upper_bin * bins + lower_bin (lower is better).
 std::vector<double> FrameCosts(const ChainFrame& f,
                                Segment upper,
@@ -72,13 +45,6 @@ std::vector<double> FrameCosts(const ChainFrame& f,
     if (drawn[i] && s != upper && s != lower) rest.push_back(SegmentRect(p, body, px_per_m, s));
   }
   scorer.SetStatic(rest);
-  // The other limb of the pair, where it is drawn: two limbs do not lie on top of each other
-  // along their whole length, and a chain laid over the other one explains nothing the
-  // silhouette shows (Sec. 3.3's S cannot tell it from the other limb).
-  std::vector<ModelRect> other;
-  for (Segment s : {MirrorSegment(upper), MirrorSegment(lower)}) {
-    if (drawn[Index(s)]) other.push_back(SegmentRect(p, body, px_per_m, s));
-  }
   const glm::dvec2 root = p.joints_px[Index(ProximalJoint(upper))];
   const double upper_px = body.length(upper) * px_per_m * p.segments[Index(upper)].foreshortening;
   const double lower_px = body.length(lower) * px_per_m * p.segments[Index(lower)].foreshortening;
@@ -104,8 +70,6 @@ std::vector<double> FrameCosts(const ChainFrame& f,
       const double rest_deg =
           std::abs(WrapDeg180(ua - hanging)) + std::abs(WrapDeg180(la - hanging));
       double c = -value + o.rest_cost_per_deg * rest_deg;
-      if (!other.empty() && o.overlap_cost > 0.0)
-        c += o.overlap_cost * OverlapFraction(chain, other);
       if (use_prior) c += o.prior_weight * prior->Cost(torso_deg, ua, la);
       cost[static_cast<size_t>(u) * bins + l] = c;
     }
@@ -159,10 +123,6 @@ const OptionTable<ChainViterbiOptions>& ChainViterbiOptionsTable() {
               &O::max_bend_deg,
               InRange(90, 180),
               "largest bend between a chain's two segments on the image (deg)");
-    t->Double("overlap_cost",
-              &O::overlap_cost,
-              AtLeast(0),
-              "cost of the chain lying on the other limb of its pair (units of S)");
     t->Double("prior_weight",
               &O::prior_weight,
               AtLeast(0),

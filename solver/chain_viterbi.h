@@ -41,10 +41,6 @@ struct ChainViterbiOptions {
   double rest_cost_per_deg = 0.0001;
   // The largest bend between the upper and lower segment on the image (degrees), [90, 180].
   double max_bend_deg = 150.0;
-  // Cost of the chain lying along its whole length on the other limb of its pair, in units of
-  // S, >= 0 (scaled by the fraction that does): 0.05 is more than a hidden limb's silhouette can
-  // tell, less than a visible one's.
-  double overlap_cost = 0.05;
   // Weight of the pose prior (solver/pose_prior.h), in units of S per nat, >= 0: 0.005 lets a
   // pose 10 times less likely than another win only by 1.2% of S more. Why small: the prior
   // decides between hypotheses the silhouette explains alike, not against the silhouette.
