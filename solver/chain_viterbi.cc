@@ -180,8 +180,10 @@ std::vector<ChainAngles> TrackChain(const std::vector<ChainFrame>& frames,
     }
     int k = static_cast<int>(std::min_element(acc.begin(), acc.end()) - acc.begin());
     for (int u = end - 1; u >= t; --u) {
-      out[u].upper_deg = (k / bins + 0.5) * step;
-      out[u].lower_deg = (k % bins + 0.5) * step;
+      // Bin centres: the state's integer bin indices, then half a bin.
+      const int upper_bin = k / bins, lower_bin = k % bins;
+      out[u].upper_deg = (upper_bin + 0.5) * step;
+      out[u].lower_deg = (lower_bin + 0.5) * step;
       if (u > t) k = back[static_cast<size_t>(u - t) * states + k];
     }
     t = end;

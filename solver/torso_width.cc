@@ -47,8 +47,9 @@ double MeasureTorsoWidthRatio(const NormalizedSilhouette& silhouette,
   }
   if (widths.empty() || measured * 2 < rows) return -1.0;
   std::sort(widths.begin(), widths.end());
-  const size_t at = std::min(widths.size() - 1,
-                             static_cast<size_t>(options.percentile * (widths.size() - 1) + 0.5));
+  const size_t at =
+      std::min(widths.size() - 1,
+               static_cast<size_t>(std::lround(options.percentile * (widths.size() - 1))));
   return widths[at] / model_px;
 }
 

@@ -536,8 +536,8 @@ std::vector<double> StandingHeights(const std::vector<SequenceObservation>& obs,
     }
     if (h.empty()) continue;
     std::sort(h.begin(), h.end());
-    out[t] = h[std::min(h.size() - 1,
-                        static_cast<size_t>(options.scale_percentile * (h.size() - 1) + 0.5))];
+    out[t] = h[std::min(
+        h.size() - 1, static_cast<size_t>(std::lround(options.scale_percentile * (h.size() - 1))))];
   }
   return out;
 }

@@ -146,7 +146,7 @@ Status FitPass(FrameSource& source,
         if (mask.empty()) mask = ImageGray8(fe->frame().width, fe->frame().height, 0);
         observer(index, fe->frame(), mask, result);
       }
-      performer.frames.push_back(std::move(result));
+      performer.frames.push_back(result);
     }
     if (progress) progress(frames + index + 1);
   }
