@@ -15,6 +15,7 @@ silmocap_add_library(silmocap_core
     progress.cc
     status.cc
     user_inputs.cc
+    yaml_checks.cc
   DEPS glm::glm fmt::fmt
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp OpenImageIO::OpenImageIO
 )
@@ -34,6 +35,7 @@ silmocap_add_test(silmocap_core_test
     orientation_test.cc
     pose_test.cc
     user_inputs_test.cc
+    yaml_checks_test.cc
   DEPS silmocap_core nlohmann_json::nlohmann_json
 )
 silmocap_add_benchmark(silmocap_core_bench SRCS bvh_bench.cc DEPS silmocap_core)

@@ -5,9 +5,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
+#include "core/file_io.h"
 #include "core/text_parse.h"
 
 namespace silmocap {
@@ -16,9 +15,16 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 // Hard limits against hostile files (a real mocap skeleton has < 100 joints and <= 6 channels
-// per joint); exceeding them is a DataLoss error rather than an unbounded allocation.
-constexpr int kMaxJoints = 10000;
-constexpr long kMaxValues = 500L * 1000L * 1000L;
+// per joint, CMU's longest clips a few 10^4 frames); exceeding them is a DataLoss error naming
+// the limit, never an unbounded allocation. The frame storage also grows only as values arrive,
+// so a short file that declares many frames allocates no more than its text can fill.
+constexpr int kMaxJoints = 1000;
+constexpr long kMaxFrames = 10L * 1000L * 1000L;   // 10^7: 23 hours at 120 frames/s
+constexpr long kMaxValues = 100L * 1000L * 1000L;  // 10^8 doubles: 800 MB
+// Frame time range (seconds): 10 kHz to one frame a minute. Outside it the clip is broken, and a
+// value such as 1e-300 later turns into an infinite rate (and an undefined integer conversion).
+constexpr double kMinFrameTimeS = 1e-4;
+constexpr double kMaxFrameTimeS = 60.0;
 
 // A whitespace-separated word of the file and the (1-based) line it is on.
 struct Token {
@@ -91,6 +97,7 @@ class Lexer {
   // Line number of the line RestOfLine() would return.
   int line() const { return line_; }
   bool AtEnd() const { return pos_ >= text_.size(); }
+  size_t RemainingBytes() const { return text_.size() - pos_; }
 
   Status Error(int line, const std::string& what) const {
     return DataLoss("{}:{}: {}", filename_, line, what);
@@ -309,7 +316,12 @@ Status ParseMotion(Lexer& lex, BvhClip* clip) {
   if (!ParseInt(frames_text, &num_frames) || num_frames < 0) {
     return lex.Error(line_no, fmt::format("expected a frame count >= 0, found '{}'", frames_text));
   }
-  if (num_frames > kMaxValues || num_frames * static_cast<long>(clip->num_channels) > kMaxValues) {
+  if (num_frames > kMaxFrames) {
+    return lex.Error(
+        line_no,
+        fmt::format("Frames: {} is more than the {} frames supported", num_frames, kMaxFrames));
+  }
+  if (num_frames * static_cast<long>(clip->num_channels) > kMaxValues) {
     return lex.Error(line_no,
                      fmt::format("{} frames of {} channels is more than the {} values "
                                  "supported",
@@ -325,11 +337,23 @@ Status ParseMotion(Lexer& lex, BvhClip* clip) {
     return lex.Error(line_no,
                      fmt::format("expected a frame time > 0 (seconds), found '{}'", time_text));
   }
+  if (clip->frame_time_s < kMinFrameTimeS || clip->frame_time_s > kMaxFrameTimeS) {
+    return lex.Error(
+        line_no,
+        fmt::format(
+            "Frame Time: {} s is outside [{}, {}] s", time_text, kMinFrameTimeS, kMaxFrameTimeS));
+  }
 
   clip->num_frames = static_cast<int>(num_frames);
   const int nc = clip->num_channels;
-  clip->frames.resize(static_cast<size_t>(num_frames) * nc);
-  double* out = clip->frames.data();
+  // Grow as values arrive: reserve no more than the rest of the text could hold (a value takes at
+  // least two bytes, a digit and a separator), so "Frames: 400000000" in a 100-byte file costs
+  // nothing before the frame lines run out.
+  clip->frames.clear();
+  clip->frames.reserve(
+      std::min(static_cast<size_t>(num_frames) * nc, lex.RemainingBytes() / 2 + 1));
+  std::vector<double> row(static_cast<size_t>(nc));
+  double* out = row.data();
   for (long f = 0; f < num_frames; ++f) {
     if (!NextContentLine(lex, &line, &line_no)) {
       return lex.Error(
@@ -359,7 +383,7 @@ Status ParseMotion(Lexer& lex, BvhClip* clip) {
     if (c != nc) {
       return lex.Error(line_no, fmt::format("expected {} values in frame {}, found {}", nc, f, c));
     }
-    out += nc;
+    clip->frames.insert(clip->frames.end(), row.begin(), row.end());
   }
   if (NextContentLine(lex, &line, &line_no)) {
     return lex.Error(line_no,
@@ -403,12 +427,9 @@ StatusOr<BvhClip> ParseBvh(std::string_view text, const std::string& filename) {
 }
 
 StatusOr<BvhClip> ReadBvh(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return NotFound("{}: cannot open BVH file", path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return DataLoss("{}: read error", path);
-  return ParseBvh(ss.str(), path);
+  // A regular file of at most kDefaultMaxFileBytes (not /dev/zero, not a directory).
+  SILMOCAP_ASSIGN_OR_RETURN(const std::string text, ReadFileToString(path));
+  return ParseBvh(text, path);
 }
 
 glm::dmat3 BvhAxisRotation(BvhChannel axis, double angle_deg) {

@@ -219,6 +219,35 @@ TEST(ParseBvh, MalformedFilesGiveLineNumberedErrors) {
   ExpectError(s.substr(0, s.find("  }\n}\n")), 14, "found end of file");
 }
 
+TEST(ParseBvh, SizeAndRangeLimitsAreErrorsNamingTheLimit) {
+  const std::string s = kSmall;
+  ExpectError(Replace(s, "Frames: 2", "Frames: 1000000000"), 17, "more than the 10000000 frames");
+  ExpectError(Replace(s, "CHANNELS 3", "CHANNELS 1000"), 9, "channel count from 0 to 6");
+  ExpectError(Replace(s, "Frame Time: 0.04", "Frame Time: 1e-300"), 18, "outside [0.0001, 60] s");
+  ExpectError(Replace(s, "Frame Time: 0.04", "Frame Time: 1e300"), 18, "outside [0.0001, 60] s");
+}
+
+TEST(ParseBvh, DeclaredFramesAllocateOnlyAsValuesArrive) {
+  // 100 bytes declaring 4e8 frames of one channel used to allocate 3.2 GB before the first frame
+  // line; now the storage never exceeds what the text could hold.
+  const std::string tiny =
+      "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\nMOTION\n"
+      "Frames: 4000000\nFrame Time: 0.04\n1\n";
+  const StatusOr<BvhClip> clip = ParseBvh(tiny, "test.bvh");
+  ASSERT_FALSE(clip.ok());
+  EXPECT_NE(clip.status().message().find("expected 9000000 frames"), std::string::npos)
+      << clip.status().message();
+}
+
+TEST(ReadBvh, DeviceAndDirectoryAreNotRead) {
+  const StatusOr<BvhClip> dev = ReadBvh("/dev/zero");
+  ASSERT_FALSE(dev.ok());
+  EXPECT_NE(dev.status().message().find("not a regular file"), std::string::npos);
+  const StatusOr<BvhClip> dir = ReadBvh(SILMOCAP_SOURCE_DIR);
+  ASSERT_FALSE(dir.ok());
+  EXPECT_NE(dir.status().message().find("not a regular file"), std::string::npos);
+}
+
 TEST(ParseBvh, TruncatedRealFileNeverCrashesAndAlwaysErrs) {
   const StatusOr<std::string> text = ReadFileToString(kWalk);
   ASSERT_TRUE(text.ok()) << text.status().message();

@@ -78,15 +78,23 @@ Status ReadJoints3d(const json& o,
 
 template <typename T, typename F>
 StatusOr<std::vector<T>> ReadLines(const std::string& path, F parse) {
-  std::ifstream in(path);
-  if (!in) return NotFound("{}: cannot open ({})", path, std::strerror(errno));
+  // A regular file within the size cap (a device such as /dev/zero has no line end to stop at).
+  SILMOCAP_ASSIGN_OR_RETURN(const std::string text, ReadFileToString(path));
   std::vector<T> out;
-  std::string line;
   int n = 0;
-  while (std::getline(in, line)) {
+  size_t begin = 0;
+  while (begin < text.size()) {
+    size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(begin, end - begin);
+    begin = end + 1;
     ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    auto r = parse(line, path + ":" + std::to_string(n));
+    std::string where = path;
+    where += ':';
+    where += std::to_string(n);
+    auto r = parse(line, where);
     if (!r.ok()) return r.status();
     out.push_back(std::move(r).value());
   }

@@ -9,6 +9,7 @@
 
 #include "core/file_io.h"
 #include "core/frame_records.h"
+#include "core/yaml_checks.h"
 
 namespace silmocap {
 namespace {
@@ -35,6 +36,23 @@ StatusOr<double> ParseFiniteDouble(const YAML::Node& node,
     return YamlError(where, node, path, fmt::format("'{}' is not a finite number", node.Scalar()));
   }
   return value;
+}
+
+// A joint coordinate: finite and within kMaxUserPixel of the origin. The image size is not known
+// here (the solve checks the joint against it); this bound keeps values such as 1e300 out of
+// every later computation.
+StatusOr<double> ParsePixel(const YAML::Node& node,
+                            const std::string& where,
+                            const std::string& path) {
+  SILMOCAP_ASSIGN_OR_RETURN(const double v, ParseFiniteDouble(node, where, path));
+  if (std::abs(v) > kMaxUserPixel) {
+    return YamlError(
+        where,
+        node,
+        path,
+        fmt::format("{} is outside [{}, {}] pixels", v, -kMaxUserPixel, kMaxUserPixel));
+  }
+  return v;
 }
 
 StatusOr<KeyframeInput> ParseEntry(const YAML::Node& node,
@@ -99,10 +117,8 @@ StatusOr<KeyframeInput> ParseEntry(const YAML::Node& node,
         if (!j.second.IsSequence() || j.second.size() != 2) {
           return YamlError(where, j.second, j_path, "expected [x, y] in pixels");
         }
-        SILMOCAP_ASSIGN_OR_RETURN(const double x,
-                                  ParseFiniteDouble(j.second[0], where, j_path + "[0]"));
-        SILMOCAP_ASSIGN_OR_RETURN(const double y,
-                                  ParseFiniteDouble(j.second[1], where, j_path + "[1]"));
+        SILMOCAP_ASSIGN_OR_RETURN(const double x, ParsePixel(j.second[0], where, j_path + "[0]"));
+        SILMOCAP_ASSIGN_OR_RETURN(const double y, ParsePixel(j.second[1], where, j_path + "[1]"));
         entry.joints_px[*joint] = glm::dvec2(x, y);
       }
     } else {
@@ -181,11 +197,8 @@ int UserInputs::CountInputs() const {
 
 StatusOr<UserInputs> UserInputs::FromYamlString(const std::string& text, const std::string& where) {
   YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    return DataLoss("{}:{}: invalid YAML: {}", where, e.mark.line + 1, e.msg);
-  }
+  // Also rejects a key given twice (two `joints:` in one entry, the second silently winning).
+  SILMOCAP_RETURN_IF_ERROR(LoadYamlChecked(text, where, &root));
   UserInputs inputs;
   if (root.IsNull()) return inputs;  // an empty file states nothing: all defaults
   if (!root.IsMap()) return YamlError(where, root, "(root)", "expected a mapping with 'keyframes'");

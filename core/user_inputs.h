@@ -43,6 +43,10 @@ enum class DepthDirection { kToward, kAway };
 std::string_view DepthDirectionName(DepthDirection d);  // "toward" | "away"
 StatusOr<DepthDirection> ParseDepthDirection(std::string_view name);
 
+// The largest |x| or |y| of a user's joint (pixels): far beyond any frame the loaders accept, so
+// only a typo or a hostile file reaches it. The solve checks joints against the image itself.
+inline constexpr double kMaxUserPixel = 1e5;
+
 struct KeyframeInput {
   int frame = 0;
   std::optional<BodyOrientation> orientation;

@@ -231,7 +231,17 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedCase{"JointNan",
                       "keyframes:\n  - frame: 0\n    joints:\n      neck: [.nan, 1]\n",
                       "keyframes[0].joints.neck[0]"},
-        MalformedCase{"InvalidYaml", "keyframes:\n  - frame: [0\n", "in.yaml:"}),
+        MalformedCase{"InvalidYaml", "keyframes:\n  - frame: [0\n", "in.yaml:"},
+        MalformedCase{"DuplicateTopKey",
+                      "keyframes: []\nkeyframes:\n  - frame: 0\n",
+                      "in.yaml:2: keyframes: duplicate key (first given on line 1)"},
+        MalformedCase{
+            "DuplicateJoint",
+            "keyframes:\n  - frame: 0\n    joints:\n      neck: [1, 2]\n      neck: [3, 4]\n",
+            "in.yaml:5: keyframes[0].joints.neck: duplicate key"},
+        MalformedCase{"JointFarBeyondAnyImage",
+                      "keyframes:\n  - frame: 0\n    joints:\n      neck: [1e300, -1e300]\n",
+                      "keyframes[0].joints.neck[0]: 1e+300 is outside [-100000, 100000] pixels"}),
     [](const ::testing::TestParamInfo<MalformedCase>& param_info) {
       return param_info.param.name;
     });

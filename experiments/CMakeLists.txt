@@ -9,6 +9,7 @@ silmocap_add_library(silmocap_experiments
     method_ours_auto.cc
     method_taylor.cc
     render_cache.cc
+    render_cache_key.cc
     performer_audit.cc
     report.cc
     run_experiment.cc
@@ -46,7 +47,7 @@ target_link_libraries(performer_audit PRIVATE silmocap_experiments silmocap_warn
 set_target_properties(performer_audit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 silmocap_add_test(silmocap_experiments_test
-  SRCS config_test.cc option_tables_test.cc
+  SRCS config_test.cc option_tables_test.cc render_cache_test.cc
   DEPS silmocap_experiments yaml-cpp nlohmann_json::nlohmann_json
 )
 silmocap_add_benchmark(pipeline_bench

@@ -10,6 +10,7 @@
 #include "core/frame_records.h"
 #include "core/option_table.h"
 #include "core/text_parse.h"
+#include "core/yaml_checks.h"
 #include "experiments/build_info.h"
 
 namespace silmocap {
@@ -219,11 +220,7 @@ StatusOr<std::string> GetConfigValue(const ExperimentConfig& config, const std::
 StatusOr<ExperimentConfig> LoadConfigString(const std::string& text, const std::string& where) {
   ExperimentConfig config;
   YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    return DataLoss("{}:{}: malformed YAML: {}", where, e.mark.line + 1, e.msg);
-  }
+  SILMOCAP_RETURN_IF_ERROR(LoadYamlChecked(text, where, &root));
   if (root.IsNull()) return config;
   if (!root.IsMap()) {
     return InvalidArgument(

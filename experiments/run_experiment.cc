@@ -84,6 +84,10 @@ StatusOr<RunResult> RunExperiment(const ExperimentConfig& config, const RunOptio
         "render {}: {} truth records but {} frames", render.dir, truth.size(), render.frames);
   }
 
+  // Before the 2D pass: a listed key frame the render does not have is the config's mistake.
+  SILMOCAP_RETURN_IF_ERROR(
+      CheckKeyframesInRange(config.keyframes, render.frames).WithContext("run " + config.name));
+
   // The 2D pass once, for every method that uses it.
   SILMOCAP_ASSIGN_OR_RETURN(
       Scored2dPass pass,

@@ -20,7 +20,7 @@ namespace silmocap {
 
 struct RunOptions {
   std::string out_dir;  // created if missing; required
-  // Render cache root; "" = <source_dir>/results/cache. Renders live in <cache>/<RenderHash>.
+  // Render cache root; "" = <source_dir>/results/cache. Renders live in <cache>/<RenderCacheKey>.
   std::string cache_dir;
   std::string source_dir;       // "" = the compiled-in source directory (git, data/ fallback)
   bool write_overlays = false;  // solver overlays of `ours` (slow; off for sweeps and tests)

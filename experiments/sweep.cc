@@ -14,6 +14,7 @@
 #include "core/frame_records.h"
 #include "core/progress.h"
 #include "core/text_parse.h"
+#include "core/yaml_checks.h"
 #include "experiments/build_info.h"
 #include "experiments/config.h"
 #include "experiments/report.h"
@@ -93,11 +94,7 @@ StatusOr<SweepSpec> LoadSweepFile(const std::string& path) {
   SILMOCAP_ASSIGN_OR_RETURN(std::string text, ReadFileToString(path));
   SweepSpec spec;
   YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    return DataLoss("{}:{}: malformed YAML: {}", path, e.mark.line + 1, e.msg);
-  }
+  SILMOCAP_RETURN_IF_ERROR(LoadYamlChecked(text, path, &root));
   if (!root.IsMap())
     return InvalidArgument("{}: expected a mapping (name, sequences, grid, list)", path);
   try {

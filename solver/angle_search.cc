@@ -47,7 +47,12 @@ IntervalSearchSummary SearchInterval(double start,
         best_similarity = s;
         best = value;
       }
+      if (value + step == value) {  // below one ulp of `value`: the loop would never advance
+        summary.stopped_at_precision = true;
+        break;
+      }
     }
+    if (summary.stopped_at_precision) break;
     const double next_interval = 2.0 * (interval / options.divisions);
     // Interpretation: with numberOfDivision <= 2 the pseudocode's narrowing
     // (interval <- 2 * interval / divisions) no longer shrinks the interval, so its loop would

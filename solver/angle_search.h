@@ -25,6 +25,10 @@ struct IntervalSearchSummary {
   // True when the search ended because the interval could not narrow (divisions <= 2) and a
   // pass found nothing better; false when it reached the minimum step as the paper describes.
   bool stopped_without_narrowing = false;
+  // True when the step fell below the resolution of the values (value + step == value, as with
+  // limits of magnitude 1e20 or a step below one ulp): the search cannot advance, so it stops
+  // with the best value so far instead of looping forever.
+  bool stopped_at_precision = false;
 };
 
 // Algorithm 1 over [start, end] (degrees; start < end): `score(angle)` draws the hypothesis and

@@ -77,6 +77,30 @@ TEST(SearchAngle, TwoDivisionsTerminatesWithoutNarrowing) {
   EXPECT_FALSE(paper.stopped_without_narrowing);
 }
 
+TEST(SearchAngle, StopsWhenTheStepFallsBelowOneUlp) {
+  // Limits of magnitude 1e20: after a few passes the step is below one ulp of the value
+  // (16384 at 1e20) and `value += step` stands still; the search used to loop forever there.
+  IntervalSearchOptions options;
+  options.divisions = 64;
+  options.min_step = 0.01;
+  const IntervalSearchSummary s =
+      SearchAngle(1e20, 2e20, options, [](double a) { return 1.0 / (1.0 + std::abs(a - 1.3e20)); });
+  EXPECT_TRUE(s.stopped_at_precision);
+  EXPECT_LT(s.evaluations, 10000);
+  EXPECT_GE(s.best_value, 1e20);
+  EXPECT_LE(s.best_value, 2e20);
+}
+
+TEST(SearchAngle, OrdinaryLimitsNeverStopAtPrecision) {
+  IntervalSearchOptions options;
+  options.divisions = 8;
+  options.min_step = 0.01;
+  const IntervalSearchSummary s =
+      SearchAngle(0.0, 360.0, options, [](double a) { return 1.0 / (1.0 + std::abs(a - 123.4)); });
+  EXPECT_FALSE(s.stopped_at_precision);
+  EXPECT_NEAR(s.best_value, 123.4, 0.05);
+}
+
 TEST(SearchRatio, KnownForeshorteningWithinFiveHundredths) {
   const glm::dvec2 joint(60.0, 40.0);
   const double full = 90.0;

@@ -22,6 +22,19 @@ Status KeyframeOptions::Validate() const {
   return Status::Ok();
 }
 
+Status CheckKeyframesInRange(const KeyframeOptions& options, int num_frames) {
+  if (options.policy != KeyframePolicy::kList) return Status::Ok();
+  for (int f : options.list) {
+    if (f >= num_frames) {
+      return OutOfRange("keyframes = {}: frame {} is outside the input (frames 0..{})",
+                        KeyframeSpecString(options),
+                        f,
+                        num_frames - 1);
+    }
+  }
+  return Status::Ok();
+}
+
 StatusOr<KeyframeOptions> ParseKeyframeSpec(const std::string& spec) {
   KeyframeOptions options;
   const size_t colon = spec.find(':');

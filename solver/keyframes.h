@@ -37,6 +37,12 @@ struct KeyframeCandidate {
 std::vector<int> SelectKeyframeIndices(const std::vector<KeyframeCandidate>& frames,
                                        const KeyframeOptions& options);
 
+// For kList: every listed frame must exist in an input of `num_frames` frames
+// (SelectKeyframeIndices drops the missing ones, so without this check "list:0,5,999" on a 10-frame
+// input would lose 999 silently, where --inputs rejects an out-of-range frame). Error:
+//   "keyframes = list:0,5,999: frame 999 is outside the input (frames 0..9)".
+Status CheckKeyframesInRange(const KeyframeOptions& options, int num_frames);
+
 // Parses the CLI/config form: "every:K", "list:0,5,9" or "auto" / "auto:W".
 StatusOr<KeyframeOptions> ParseKeyframeSpec(const std::string& spec);
 std::string KeyframeSpecString(const KeyframeOptions& options);

@@ -38,6 +38,21 @@ TEST(SelectKeyframes, ListDropsMissingAndUnusableFrames) {
   EXPECT_EQ(SelectKeyframeIndices(f, o), (std::vector<int>{2, 7}));
 }
 
+TEST(CheckKeyframesInRange, ListedFrameBeyondTheInputIsAnError) {
+  KeyframeOptions o;
+  o.policy = KeyframePolicy::kList;
+  o.list = {0, 5, 999};
+  const Status s = CheckKeyframesInRange(o, 10);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.code(), StatusCode::kOutOfRange);
+  EXPECT_NE(s.message().find("frame 999 is outside the input (frames 0..9)"), std::string::npos)
+      << s.message();
+  o.list = {0, 9};
+  EXPECT_TRUE(CheckKeyframesInRange(o, 10).ok());
+  o.policy = KeyframePolicy::kEvery;  // every:K never names a frame beyond the input
+  EXPECT_TRUE(CheckKeyframesInRange(o, 1).ok());
+}
+
 TEST(SelectKeyframes, AutoPicksLowestOcclusionThenBestScorePerWindow) {
   KeyframeOptions o;
   o.policy = KeyframePolicy::kAuto;

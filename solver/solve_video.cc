@@ -35,10 +35,42 @@ Status VideoSolveOptions::Validate() const {
   return solver.Validate();
 }
 
+Status CheckUserJointsInImage(const UserInputs& inputs,
+                              const std::string& inputs_file,
+                              int width,
+                              int height) {
+  // A joint may lie a little outside the frame (a hand leaving the picture), but not by more
+  // than half the image: further out it is a typo (or 1e300), and the lift would turn it into a
+  // limb of absurd length without a word.
+  const double x_min = -0.5 * width, x_max = 1.5 * width;
+  const double y_min = -0.5 * height, y_max = 1.5 * height;
+  for (const KeyframeInput& entry : inputs.entries()) {
+    for (const auto& [joint, px] : entry.joints_px) {
+      if (px.x >= x_min && px.x <= x_max && px.y >= y_min && px.y <= y_max) continue;
+      return OutOfRange(
+          "{}: frame {}: joint {} at [{}, {}] is far outside the {}x{} image (x must be in "
+          "[{}, {}], y in [{}, {}])",
+          inputs_file,
+          entry.frame,
+          JointName(joint),
+          px.x,
+          px.y,
+          width,
+          height,
+          x_min,
+          x_max,
+          y_min,
+          y_max);
+    }
+  }
+  return Status::Ok();
+}
+
 StatusOr<std::vector<int>> KeyframesWithUserJoints(const std::vector<Frame2d>& frames,
                                                    const KeyframeOptions& policy,
                                                    const UserInputs& inputs,
                                                    const std::string& inputs_file) {
+  SILMOCAP_RETURN_IF_ERROR(CheckKeyframesInRange(policy, static_cast<int>(frames.size())));
   std::vector<int> keys = SelectKeyframes(frames, policy);
   for (const KeyframeInput& entry : inputs.entries()) {
     if (entry.frame < 0 || entry.frame >= static_cast<int>(frames.size())) {
@@ -47,8 +79,19 @@ StatusOr<std::vector<int>> KeyframesWithUserJoints(const std::vector<Frame2d>& f
                         entry.frame,
                         static_cast<int>(frames.size()) - 1);
     }
-    if (!entry.joints_px.empty() && frames[entry.frame].status == FrameStatus::kOk)
-      keys.push_back(entry.frame);
+    if (entry.joints_px.empty()) continue;
+    if (frames[entry.frame].status != FrameStatus::kOk) {
+      // The frame cannot be solved, so its joints could not be used: say so rather than drop
+      // them (the user clicked them expecting that frame to be solved).
+      return FailedPrecondition(
+          "{}: frame {} has joints ({}) but no performer was found on it (status {}): remove "
+          "them or give them on a frame with a performer",
+          inputs_file,
+          entry.frame,
+          JointName(entry.joints_px.begin()->first),
+          FrameStatusName(frames[entry.frame].status));
+    }
+    keys.push_back(entry.frame);
   }
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
@@ -73,6 +116,16 @@ StatusOr<VideoSolveSummary> SolveVideo(
         options.inputs_file);
   }
   SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> source, FrameSource::Open(options.input));
+  if (!inputs.entries().empty()) {
+    // The first frame's size, to check the user's joints before the whole 2D pass runs.
+    ImageRgb8 first;
+    SILMOCAP_ASSIGN_OR_RETURN(const bool has_frame, source->Next(&first));
+    SILMOCAP_RETURN_IF_ERROR(source->Rewind());
+    if (has_frame) {
+      SILMOCAP_RETURN_IF_ERROR(
+          CheckUserJointsInImage(inputs, options.inputs_file, first.width, first.height));
+    }
+  }
   summary.fps = ResolveFps(options);
   summary.user_inputs = inputs.CountInputs();
 
@@ -83,6 +136,16 @@ StatusOr<VideoSolveSummary> SolveVideo(
   summary.frames = static_cast<int>(tracked.track_frames.size());
   summary.performers = static_cast<int>(tracked.performers.size());
   summary.switches = tracked.switches;
+  // Every check of the inputs against the 2D pass before the first output file is written.
+  if (summary.all_performers) {
+    SILMOCAP_RETURN_IF_ERROR(
+        CheckKeyframesInRange(options.keyframes, static_cast<int>(tracked.track_frames.size())));
+  } else {
+    SILMOCAP_ASSIGN_OR_RETURN(
+        summary.keyframes,
+        KeyframesWithUserJoints(
+            tracked.performers.at(0).frames, options.keyframes, inputs, options.inputs_file));
+  }
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
   if (ec) return Internal("{}: cannot create directory ({})", options.out_dir, ec.message());
@@ -94,9 +157,6 @@ StatusOr<VideoSolveSummary> SolveVideo(
         *source, tracked, options.solver, options.keyframes, summary.fps, options.out_dir));
   } else {
     const std::vector<Frame2d>& frames = tracked.performers.at(0).frames;
-    SILMOCAP_ASSIGN_OR_RETURN(
-        summary.keyframes,
-        KeyframesWithUserJoints(frames, options.keyframes, inputs, options.inputs_file));
     SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SolvedFrame> solved,
                               Lift3dSequence(frames, summary.keyframes, inputs, options.solver));
     SILMOCAP_RETURN_IF_ERROR(WriteSolveOutputs(*source,

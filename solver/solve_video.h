@@ -42,9 +42,17 @@ struct VideoSolveSummary {
   std::vector<std::string> input_notes;  // skipped files, a truncated video (FrameSource::notes)
 };
 
+// Errors (naming `inputs_file`, the frame and the joint) for a user joint more than half the
+// image outside a `width` x `height` frame.
+Status CheckUserJointsInImage(const UserInputs& inputs,
+                              const std::string& inputs_file,
+                              int width,
+                              int height);
+
 // The frames a solve reconstructs: the key-frame policy's choice plus every frame where the user
 // gave joints (a user who clicks a joint expects that frame to be solved with it). Errors: an
-// entry for a frame the input does not have (naming `inputs_file` and the frame).
+// entry for a frame the input does not have (naming `inputs_file` and the frame), joints on a
+// frame without a performer (they could not be used), a `list:` key frame beyond the input.
 StatusOr<std::vector<int>> KeyframesWithUserJoints(const std::vector<Frame2d>& frames,
                                                    const KeyframeOptions& policy,
                                                    const UserInputs& inputs,

@@ -1,12 +1,12 @@
 #include "synth/joint_map.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "core/file_io.h"
+#include "core/yaml_checks.h"
 #include "synth/joint_namings.h"
 
 namespace silmocap {
@@ -85,11 +85,7 @@ StatusOr<JointMap> BuiltinJointMap(std::string_view name) {
 
 StatusOr<JointMap> ParseJointMap(const std::string& text, const std::string& filename) {
   YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    return DataLoss("{}:{}: YAML syntax error: {}", filename, e.mark.line + 1, e.msg);
-  }
+  SILMOCAP_RETURN_IF_ERROR(LoadYamlChecked(text, filename, &root));
   if (!root.IsMap()) {
     return DataLoss("{}:{}: expected a mapping 'model_joint: source_joint', found {}",
                     filename,
@@ -134,13 +130,15 @@ StatusOr<JointMap> ParseJointMap(const std::string& text, const std::string& fil
 }
 
 StatusOr<JointMap> LoadJointMapFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    return NotFound(
-        "joint map '{}': cannot open file (built-in maps: auto, {})", path, NamingNames());
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ParseJointMap(ss.str(), path);
+  StatusOr<std::string> text = ReadFileToString(path);
+  if (!text.ok()) {
+    if (text.status().code() == StatusCode::kNotFound) {
+      return NotFound(
+          "joint map '{}': cannot open file (built-in maps: auto, {})", path, NamingNames());
+    }
+    return text.status();
+  }
+  return ParseJointMap(*text, path);
 }
 
 StatusOr<ResolvedJointMap> ResolveJointMap(const JointMap& map,

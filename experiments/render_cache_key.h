@@ -1,0 +1,23 @@
+// The key of a render cache entry: the config's render keys *and the content* of every file they
+// name. A key of the keys alone (RenderHash) would say "(cached render)" after the BVH clip or
+// the joint-map file a config names was overwritten, and reuse the old render.
+#pragma once
+
+#include <string>
+
+#include "core/status.h"
+#include "synth/render_sequence.h"
+
+namespace silmocap {
+
+// FNV-1a 64 of a file's bytes, as 16 hex digits. Errors: those of ReadFileToString (missing,
+// not a regular file, over the size cap).
+StatusOr<std::string> FileContentHash(const std::string& path);
+
+// HashText of `render_hash` (RenderHash of the config) and the content hashes of the files
+// `render` names, with paths already resolved (ResolveDataPath): the motion clip, the joint map
+// when it is a file (not a built-in naming such as auto or cmu) and the background image when
+// it is not procedural. Errors name the file that cannot be read.
+StatusOr<std::string> RenderCacheKey(const RenderOptions& render, const std::string& render_hash);
+
+}  // namespace silmocap
