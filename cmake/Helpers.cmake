@@ -7,18 +7,24 @@ function(silmocap_add_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE silmocap_warnings ${ARG_PRIVATE_DEPS})
 endfunction()
 
-# silmocap_add_test(NAME SRCS ... DEPS ...): one GoogleTest executable, tests discovered by ctest.
-# Tests run with the repository root as working directory so that data/ paths resolve.
+# silmocap_add_test(NAME SRCS ... DEPS ... [LABEL unit|e2e]): one GoogleTest executable, tests
+# discovered by ctest with the label (default unit; `ctest -LE e2e` leaves out the end-to-end
+# tests, as the sanitizer build does). Tests run with the repository root as working directory
+# so that data/ paths resolve.
 function(silmocap_add_test name)
   if(NOT SILMOCAP_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "" "SRCS;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SRCS;DEPS" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
   add_executable(${name} ${ARG_SRCS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main silmocap_warnings)
   target_compile_definitions(${name} PRIVATE SILMOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SILMOCAP_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
 # silmocap_add_benchmark(NAME SRCS ... DEPS ...): one Google Benchmark executable (main from

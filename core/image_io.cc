@@ -79,6 +79,28 @@ StatusOr<std::unique_ptr<OIIO::ImageInput>> OpenChecked(const std::string& path)
   if (spec.nchannels < 1 || spec.nchannels > kMaxImageChannels) {
     return DataLoss("{}: {} channels, must be in [1, {}]", path, spec.nchannels, kMaxImageChannels);
   }
+  const int64_t pixels = int64_t{spec.width} * spec.height;
+  if (pixels > kMaxImagePixels) {
+    return DataLoss("{}: image size {}x{} is more than the {} pixels supported",
+                    path,
+                    spec.width,
+                    spec.height,
+                    kMaxImagePixels);
+  }
+  const uintmax_t file_bytes = std::filesystem::file_size(path, ec);
+  const int64_t bytes = pixels * spec.nchannels;
+  if (!ec && bytes > static_cast<int64_t>(file_bytes) * kMaxImageBytesPerFileByte) {
+    return DataLoss(
+        "{}: the header declares {}x{}x{} ({} bytes of pixels), more than a {}-byte file can hold "
+        "(at most {} per byte)",
+        path,
+        spec.width,
+        spec.height,
+        spec.nchannels,
+        bytes,
+        file_bytes,
+        kMaxImageBytesPerFileByte);
+  }
   return in;
 }
 

@@ -9,6 +9,7 @@
 // after opening and before any pixel is read (OpenImageIO 2.4 enforces few limits itself).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "core/image.h"
@@ -19,6 +20,13 @@ namespace silmocap {
 // Limits accepted by the readers.
 inline constexpr int kMaxImageSidePx = 16384;  // width and height in [1, kMaxImageSidePx]
 inline constexpr int kMaxImageChannels = 4;    // channel count in [1, kMaxImageChannels]
+// At most 8192 x 8192 pixels (256 MiB as 8-bit RGBA): a frame of this project is far smaller.
+inline constexpr int64_t kMaxImagePixels = int64_t{8192} * 8192;
+// The 8-bit pixel bytes a header may declare per byte of its file. Deflate (PNG) cannot exceed
+// about 1032:1 and a flat JPEG stays below a few hundred to one, so a larger ratio is a header
+// that lies (a 100-byte file declaring 8192 x 8192 would otherwise allocate 256 MiB before the
+// first pixel fails to decode).
+inline constexpr int64_t kMaxImageBytesPerFileByte = 2000;
 
 // Writes an 8-bit PNG (the format is always PNG, whatever `path`'s extension). Fails with
 // kInvalidArgument for an empty or inconsistent image and kInternal when the file cannot be

@@ -105,6 +105,50 @@ TEST(ImageIo, TruncatedPngIsDataLoss) {
   EXPECT_NE(r.status().message().find("truncated.png"), std::string::npos);
 }
 
+// A real PNG whose IHDR declares `width` x `height` (the chunk's CRC recomputed, so only the size
+// lies): what a hostile or broken file looks like to the header check.
+std::string PngDeclaring(uint32_t width, uint32_t height) {
+  const std::string good = TempPath("small_for_header.png");
+  EXPECT_TRUE(WritePng(good, Gradient(20, 10)).ok());
+  std::ifstream in(good, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(bytes.substr(12, 4), "IHDR");
+  for (int i = 0; i < 4; ++i) {
+    bytes[16 + i] = static_cast<char>((width >> (24 - 8 * i)) & 0xff);
+    bytes[20 + i] = static_cast<char>((height >> (24 - 8 * i)) & 0xff);
+  }
+  uint32_t crc = 0xffffffffu;  // CRC-32 (ISO 3309) over the chunk type and data, bytes 12..28
+  for (int i = 12; i < 29; ++i) {
+    crc ^= static_cast<uint8_t>(bytes[i]);
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  crc ^= 0xffffffffu;
+  for (int i = 0; i < 4; ++i) bytes[29 + i] = static_cast<char>((crc >> (24 - 8 * i)) & 0xff);
+  return bytes;
+}
+
+TEST(ImageIo, HugeDeclaredSizeIsRejectedBeforeDecoding) {
+  const std::string path = TempPath("huge_header.png");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << PngDeclaring(16000, 16000);  // within the side limit, over the pixel limit
+  }
+  auto r = ReadImageRgb(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kDataLoss);
+  EXPECT_NE(r.status().message().find("more than the 67108864 pixels"), std::string::npos)
+      << r.status().message();
+
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << PngDeclaring(8000, 8000);  // a legal size, but far more than ~200 bytes can hold
+  }
+  auto info = ReadImageInfo(path);
+  ASSERT_FALSE(info.ok());
+  EXPECT_NE(info.status().message().find("more than a"), std::string::npos)
+      << info.status().message();
+}
+
 TEST(ImageIo, GarbageFileIsDataLoss) {
   const std::string bad = TempPath("garbage.png");
   {

@@ -92,6 +92,10 @@ std::vector<std::string> SweepSpec::SweptKeys() const {
 
 StatusOr<SweepSpec> LoadSweepFile(const std::string& path) {
   SILMOCAP_ASSIGN_OR_RETURN(std::string text, ReadFileToString(path));
+  return LoadSweepString(text, path);
+}
+
+StatusOr<SweepSpec> LoadSweepString(const std::string& text, const std::string& path) {
   SweepSpec spec;
   YAML::Node root;
   SILMOCAP_RETURN_IF_ERROR(LoadYamlChecked(text, path, &root));
@@ -169,6 +173,18 @@ StatusOr<SweepSpec> LoadSweepFile(const std::string& path) {
   }
   if (spec.sequences.empty())
     return InvalidArgument("{}: sequences: missing (at least one base config)", path);
+  // The grid's Cartesian product, counted before PlanSweep builds it: 20 keys of 10 values are
+  // 10^20 points, which no machine runs and whose plan would exhaust memory.
+  double points = spec.grid.empty() ? 0.0 : 1.0;
+  for (const auto& [key, values] : spec.grid) points *= static_cast<double>(values.size());
+  points += static_cast<double>(spec.list.size());
+  points *= static_cast<double>(spec.sequences.size());
+  if (points > static_cast<double>(kMaxSweepPoints)) {
+    return InvalidArgument("{}: {} runs (grid x list x sequences) is more than the {} supported",
+                           path,
+                           points,
+                           kMaxSweepPoints);
+  }
   return spec;
 }
 

@@ -35,8 +35,15 @@ struct SweepSpec {
   std::vector<std::string> SweptKeys() const;
 };
 
-// Errors name the file, line and key (unknown top-level keys, empty grids, non-scalar values).
+// The most runs a sweep may plan (grid points x sequences, plus list points x sequences): a
+// thousand times the largest sweep in experiments/sweeps/, and small enough to plan in memory.
+inline constexpr int kMaxSweepPoints = 100000;
+
+// Errors name the file, line and key (unknown top-level keys, empty grids, non-scalar values,
+// a duplicate key, more than kMaxSweepPoints runs).
 StatusOr<SweepSpec> LoadSweepFile(const std::string& path);
+// The same from text; `path` names the file in messages.
+StatusOr<SweepSpec> LoadSweepString(const std::string& text, const std::string& path);
 
 struct SweepRunPlan {
   std::string hash;                                        // config hash = run folder name

@@ -3,5 +3,6 @@
 silmocap_add_test(silmocap_e2e_test
   SRCS harness_e2e_test.cc solve_e2e_test.cc tracking_e2e_test.cc
   DEPS silmocap_experiments silmocap_synth silmocap_solver silmocap_eval nlohmann_json::nlohmann_json
+  LABEL e2e
 )
 add_dependencies(silmocap_e2e_test silmocap)
