@@ -19,6 +19,7 @@ silmocap_add_library(silmocap_experiments
     subprocess.cc
     sweep.cc
     sweep_local.cc
+    sweep_slurm.cc
     taylor_baseline.cc
   DEPS silmocap_core silmocap_synth silmocap_solver silmocap_eval
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json

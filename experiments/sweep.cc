@@ -20,6 +20,7 @@
 #include "experiments/report.h"
 #include "experiments/run_experiment.h"
 #include "experiments/sweep_backend.h"
+#include "experiments/sweep_slurm.h"
 
 namespace silmocap {
 namespace fs = std::filesystem;
@@ -191,6 +192,15 @@ StatusOr<SweepSpec> LoadSweepString(const std::string& text, const std::string& 
 Status SweepOptions::Validate() const {
   if (out_dir.empty()) return InvalidArgument("sweep: --out must name a folder");
   if (jobs < 0) return InvalidArgument("sweep: jobs = {}: must be >= 0 (0 = all cores)", jobs);
+  if (backend != "local" && backend != "slurm") {
+    return InvalidArgument("sweep: --backend {}: expected local or slurm", backend);
+  }
+  if (backend == "local" && (!wait || !slurm_args.empty() || max_parallel != 0)) {
+    return InvalidArgument("sweep: --no-wait, --slurm-arg and --max-parallel need --backend slurm");
+  }
+  if (max_parallel < 0) {
+    return InvalidArgument("sweep: --max-parallel = {}: must be >= 0 (0 = no limit)", max_parallel);
+  }
   return Status::Ok();
 }
 
@@ -292,6 +302,27 @@ StatusOr<SweepResult> RunSweep(const SweepSpec& spec, const SweepOptions& option
   }
   std::error_code ec;
   fs::create_directories(fs::path(options.out_dir) / "logs", ec);
+  if (options.backend == "slurm") {
+    // A point whose task of an earlier submission is still queued or running is not submitted
+    // again (two tasks would write one folder).
+    SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SlurmTaskState> earlier,
+                              LatestSlurmSubmission(options.out_dir));
+    int live = 0;
+    std::string job;
+    for (const SlurmTaskState& t : earlier) {
+      if (t.state != "queued or running") continue;
+      for (const SweepRunPlan* p : todo) live += p->hash == t.hash ? 1 : 0;
+      job = t.job_id.substr(0, t.job_id.find('_'));
+    }
+    if (live > 0) {
+      return FailedPrecondition(
+          "sweep: {} points are still queued or running in slurm job {}: wait for it (sweep ... "
+          "--collect shows its state) or scancel {}",
+          live,
+          job,
+          job);
+    }
+  }
   std::vector<SweepTask> tasks;
   for (const SweepRunPlan* p : todo) {
     SweepTask t;
@@ -308,12 +339,26 @@ StatusOr<SweepResult> RunSweep(const SweepSpec& spec, const SweepOptions& option
   Progress bar("sweep " + spec.name, static_cast<int64_t>(todo.size()), false);
   std::vector<std::string> failures;
   int done = 0;
-  const std::unique_ptr<SweepBackend> backend = MakeLocalSweepBackend(jobs);
+  std::unique_ptr<SweepBackend> backend;
+  if (options.backend == "slurm") {
+    SlurmBackendOptions slurm;
+    slurm.sweep_dir = options.out_dir;
+    slurm.name = spec.name;
+    slurm.sbatch_args = options.slurm_args;
+    slurm.max_parallel = options.max_parallel;
+    slurm.wait = options.wait;
+    slurm.show_progress = options.show_progress;
+    backend = MakeSlurmSweepBackend(slurm);
+  } else {
+    backend = MakeLocalSweepBackend(jobs);
+  }
   SILMOCAP_RETURN_IF_ERROR(
       backend->Execute(tasks, [&](const SweepTask& t, const SweepTaskEnd& end) {
         const SweepRunPlan* p = t.plan;
         std::error_code e;
-        if (end.ok && RunFinished(t.out_dir)) {
+        if (end.ok && !RunFinished(t.out_dir) && RunFinished(p->run_dir)) {
+          ++result.ran;  // the Slurm task moved its run into place itself
+        } else if (end.ok && RunFinished(t.out_dir)) {
           fs::rename(t.out_dir, p->run_dir, e);
           if (e) {
             // The same run finished elsewhere first (e.g. two sweeps over one folder): keep
@@ -331,12 +376,46 @@ StatusOr<SweepResult> RunSweep(const SweepSpec& spec, const SweepOptions& option
         if (options.show_progress) bar.Update(done);
       }));
   bar.Finish();
+  if (!options.wait) {
+    result.submitted = static_cast<int>(tasks.size());
+    return result;  // sweep --collect aggregates once the tasks have run
+  }
   SILMOCAP_RETURN_IF_ERROR(AggregateSweep(spec, options.out_dir));
   if (!failures.empty()) {
     std::string list;
     for (const std::string& f : failures) list += "\n  " + f;
     return Internal("sweep: {} of {} runs failed:{}", failures.size(), todo.size(), list);
   }
+  return result;
+}
+
+StatusOr<SweepCollectResult> CollectSweep(const SweepSpec& spec, const std::string& out_dir) {
+  SweepCollectResult result;
+  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SweepRunPlan> plans, PlanSweep(spec, out_dir));
+  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<SlurmTaskState> tasks,
+                            LatestSlurmSubmission(out_dir));
+  result.planned = static_cast<int>(plans.size());
+  for (const SweepRunPlan& p : plans) {
+    if (RunFinished(p.run_dir)) {
+      ++result.finished;
+      continue;
+    }
+    std::string state = "not submitted";
+    for (const SlurmTaskState& t : tasks) {
+      if (t.hash != p.hash) continue;
+      state = fmt::format("slurm task {} (array index {}): {}", t.job_id, t.index, t.state);
+      if (t.state == "queued or running") {
+        ++result.pending;
+      } else {
+        state +=
+            "; end of its log:
+            " + FileTail(t.log_path, 8, "
+            ");
+      }
+    }
+    result.unfinished.push_back(fmt::format("{} ({}): {}", p.hash, p.sequence, state));
+  }
+  SILMOCAP_RETURN_IF_ERROR(AggregateSweep(spec, out_dir));
   return result;
 }
 

@@ -59,6 +59,13 @@ struct SweepOptions {
   std::string silmocap_binary;  // "" = this process's executable (/proc/self/exe)
   std::string cache_dir;        // "" = <source>/results/cache (shared by all runs)
   bool show_progress = true;
+  // Where the points run: "local" (child processes, `jobs` at a time) or "slurm" (one job array,
+  // experiments/sweep_slurm.h; the cache, the repository and DIR must be on a filesystem every
+  // node sees).
+  std::string backend = "local";
+  std::vector<std::string> slurm_args;  // slurm: extra sbatch arguments (--partition=X)
+  int max_parallel = 0;                 // slurm: array tasks at once (0 = no limit)
+  bool wait = true;                     // slurm: false = return once submitted (--no-wait)
   Status Validate() const;
 };
 
@@ -67,6 +74,7 @@ struct SweepResult {
   int skipped = 0;  // already finished before this invocation
   int ran = 0;
   int failed = 0;
+  int submitted = 0;  // slurm --no-wait: tasks submitted and not waited for
   std::vector<SweepRunPlan> runs;
 };
 
@@ -76,6 +84,17 @@ StatusOr<std::vector<SweepRunPlan>> PlanSweep(const SweepSpec& spec, const std::
 // Plans, runs what is not finished, then aggregates (sweep.csv, sweep.md). Failed runs are
 // reported in the result and by a non-OK status after aggregation of the finished ones.
 StatusOr<SweepResult> RunSweep(const SweepSpec& spec, const SweepOptions& options);
+
+// `sweep --collect`: plans the sweep (nothing runs), writes sweep.csv / sweep.md from the
+// finished runs, and returns one line per unfinished point with the state of its task in the
+// latest Slurm submission (queued or running, failed with the end of its log, cancelled).
+struct SweepCollectResult {
+  int planned = 0;
+  int finished = 0;
+  int pending = 0;                      // queued or running
+  std::vector<std::string> unfinished;  // "HASH (sequence): state", with log tails
+};
+StatusOr<SweepCollectResult> CollectSweep(const SweepSpec& spec, const std::string& out_dir);
 
 // Reads DIR/runs/*/ (finished runs only) and writes DIR/sweep.csv and DIR/sweep.md atomically.
 Status AggregateSweep(const SweepSpec& spec, const std::string& out_dir);
