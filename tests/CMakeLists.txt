@@ -6,3 +6,11 @@ silmocap_add_test(silmocap_e2e_test
   LABEL e2e
 )
 add_dependencies(silmocap_e2e_test silmocap)
+
+# `sweep --backend slurm` against scripts/slurm-local's single-node Slurm (skipped without Slurm).
+silmocap_add_test(silmocap_slurm_test
+  SRCS slurm_e2e_test.cc
+  DEPS silmocap_experiments
+  LABEL e2e
+)
+add_dependencies(silmocap_slurm_test silmocap)
