@@ -229,10 +229,11 @@ TEST(ParseBvh, SizeAndRangeLimitsAreErrorsNamingTheLimit) {
 
 TEST(ParseBvh, DeclaredFramesAllocateOnlyAsValuesArrive) {
   // 100 bytes declaring 4e8 frames of one channel used to allocate 3.2 GB before the first frame
-  // line; now the storage never exceeds what the text could hold.
+  // line; now the storage never exceeds what the text could hold (fuzz_bvh, run with
+  // -malloc_limit_mb=512 by scripts/fuzz, fails on any regression).
   const std::string tiny =
       "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\nMOTION\n"
-      "Frames: 4000000\nFrame Time: 0.04\n1\n";
+      "Frames: 9000000\nFrame Time: 0.04\n1\n";
   const StatusOr<BvhClip> clip = ParseBvh(tiny, "test.bvh");
   ASSERT_FALSE(clip.ok());
   EXPECT_NE(clip.status().message().find("expected 9000000 frames"), std::string::npos)

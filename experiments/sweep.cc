@@ -407,10 +407,8 @@ StatusOr<SweepCollectResult> CollectSweep(const SweepSpec& spec, const std::stri
       if (t.state == "queued or running") {
         ++result.pending;
       } else {
-        state +=
-            "; end of its log:
-            " + FileTail(t.log_path, 8, "
-            ");
+        state += "; end of its log:\n";  // piecewise: GCC 12's false -Wrestrict on "a" + string&&
+        state += FileTail(t.log_path, 8, "      ");
       }
     }
     result.unfinished.push_back(fmt::format("{} ({}): {}", p.hash, p.sequence, state));

@@ -195,12 +195,12 @@ class SlurmSweepBackend : public SweepBackend {
       std::vector<std::string> argv = {
           sbatch,
           "--parsable",
-          "--job-name=silmocap-" + options_.name,
+          fmt::format("--job-name=silmocap-{}", options_.name),
           array,
-          "--output=" + (sub / fmt::format("slurm_{}_%a.out", first)).string(),
+          fmt::format("--output={}", (sub / fmt::format("slurm_{}_%a.out", first)).string()),
           // The sweep's own working directory: the plan's
           // paths are relative to it, as for the local backend.
-          "--chdir=" + fs::current_path().string()};
+          fmt::format("--chdir={}", fs::current_path().string())};
       for (const std::string& a : options_.sbatch_args) argv.push_back(a);
       argv.push_back(script);
       SILMOCAP_ASSIGN_OR_RETURN(const CommandResult r, RunCapture(argv, scratch));
@@ -218,7 +218,10 @@ class SlurmSweepBackend : public SweepBackend {
     }
     SILMOCAP_RETURN_IF_ERROR(WriteFileAtomic((sub / "job.txt").string(), job_txt));
     std::string ids;
-    for (const Submitted& a : arrays) ids += (ids.empty() ? "" : ",") + a.job_id;
+    for (const Submitted& a : arrays) {
+      if (!ids.empty()) ids += ',';
+      ids += a.job_id;
+    }
     std::fprintf(stderr,
                  "sweep %s: submitted %zu tasks as slurm job %s (%s)\n",
                  options_.name.c_str(),
@@ -271,8 +274,10 @@ class SlurmSweepBackend : public SweepBackend {
           SweepTaskEnd end;
           end.ok = code == 0;
           end.detail = fmt::format("slurm task {} (array index {}): exit code {}", id, i, code);
-          if (!end.ok)
-            end.detail += "; end of its log:\n" + FileTail(tasks[i].log_path, 8, "      ");
+          if (!end.ok) {
+            end.detail += "; end of its log:\n";
+            end.detail += FileTail(tasks[i].log_path, 8, "      ");
+          }
           reported[i] = true;
           --remaining;
           on_end(tasks[i], end);

@@ -40,7 +40,12 @@ IntervalSearchSummary SearchInterval(double start,
     if (!(step > 0.0)) step = options.min_step;
     // The best value found so far is kept across iterations (maximumSimilarity is not reset),
     // so a later, narrower pass only replaces it with a strictly better hypothesis.
-    for (double value = begin; value <= finish + eps; value += step) {
+    // A pass draws at most divisions + 1 hypotheses (one more when `eps` admits the end point).
+    // The cap matters only where `eps`, fixed by the whole range, dwarfs a step that has shrunk
+    // to the resolution of huge values: the loop would otherwise run on for eps / step draws.
+    int drawn = 0;
+    for (double value = begin; value <= finish + eps && drawn <= options.divisions + 1;
+         value += step, ++drawn) {
       const double s = score(value);
       ++summary.evaluations;
       if (s > best_similarity) {
