@@ -47,6 +47,7 @@ silmocap_add_test(silmocap_solver_test
     lift3d_test.cc
     performer_test.cc
     silhouette_test.cc
+    solve_video_test.cc
     tracked_solve_test.cc
     similarity_test.cc
   DEPS silmocap_solver ${OpenCV_LIBS} nlohmann_json::nlohmann_json
