@@ -40,6 +40,16 @@ TEST(LoadYamlChecked, DeepNestingIsRejectedBeforeParsing) {
   std::string block;
   for (int i = 0; i < 40; ++i) block += std::string(static_cast<size_t>(i), ' ') + "k:\n";
   ExpectError(block, 34, "nested more than 32 levels");
+  // 10^5 compact block sequences on one line ("- - - ... x"): yaml-cpp's own depth guard (2000)
+  // stops its parser, and the error names the line.
+  std::string compact;
+  for (int i = 0; i < 100000; ++i) compact += "- ";
+  compact += "x\n";
+  YAML::Node root;
+  const Status s = LoadYamlChecked(compact, "t.yaml", &root);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.code(), StatusCode::kDataLoss);
+  EXPECT_EQ(s.message().rfind("t.yaml:1:", 0), 0u) << s.message().substr(0, 200);
 }
 
 TEST(LoadYamlChecked, MalformedYamlNamesTheLine) {
