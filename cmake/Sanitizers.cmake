@@ -1,8 +1,10 @@
-# Instrumented builds, each in a build folder of its own (never build/):
-#   SILMOCAP_SANITIZE=ON  AddressSanitizer + UndefinedBehaviorSanitizer on every target
-#                         (scripts/test-sanitize: build-asan/, GCC or clang).
-#   SILMOCAP_FUZZ=ON      the same plus libFuzzer coverage, and the targets in tests/fuzz/
-#                         (scripts/fuzz: build-fuzz/, clang only: libFuzzer is part of clang).
+# The instrumented build (scripts/test-sanitize and scripts/fuzz share it: build-asan/, clang,
+# RelWithDebInfo), never build/:
+#   SILMOCAP_SANITIZE=ON  AddressSanitizer + UndefinedBehaviorSanitizer on every target.
+#   SILMOCAP_FUZZ=ON      the same plus libFuzzer's coverage instrumentation, and the libFuzzer
+#                         targets of tests/fuzz/ (clang only: libFuzzer is part of clang).
+# One build serves both so that CI compiles the project instrumented once, not twice (the unit
+# tests run with the coverage instrumentation too; it only slows them a little).
 # UBSan is made fatal (-fno-sanitize-recover) so that undefined behaviour fails the test or the
 # fuzz run instead of printing a line that nobody reads.
 if(SILMOCAP_SANITIZE OR SILMOCAP_FUZZ)
