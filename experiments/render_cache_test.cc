@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(SILMOCAP_BINARY_DIR) / "test_tmp" / name;
+  fs::path dir = fs::path(SILMOCAP_BINARY_DIR) / "test_tmp" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

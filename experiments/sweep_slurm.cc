@@ -239,7 +239,7 @@ class SlurmSweepBackend : public SweepBackend {
                const std::vector<Submitted>& arrays,
                const fs::path& sub,
                const std::string& squeue,
-               const std::function<void(const SweepTask&, const SweepTaskEnd&)>& on_end) {
+               const std::function<void(const SweepTask&, const SweepTaskEnd&)>& on_end) const {
     std::vector<std::string> job_ids;
     for (const Submitted& a : arrays) job_ids.push_back(a.job_id);
     auto task_id = [&arrays](size_t i) {
