@@ -31,7 +31,9 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--slurm-arg",
                   args->options.slurm_args,
-                  "an extra sbatch argument, e.g. --slurm-arg=--partition=X (repeatable)");
+                  "an extra sbatch argument, e.g. --slurm-arg=--partition=X (repeatable)")
+      // One value per occurrence, so that a following positional (the sweep file) is not taken.
+      ->allow_extra_args(false);
   cmd->add_option("--max-parallel",
                   args->options.max_parallel,
                   "slurm: array tasks running at once (0 = no limit)");
