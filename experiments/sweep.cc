@@ -140,7 +140,10 @@ StatusOr<SweepSpec> LoadSweepString(const std::string& text, const std::string& 
                                    k);
           }
           std::vector<std::string> values;
-          for (const YAML::Node& v : g->second) {
+          // A handle copy: `g->second` belongs to a proxy that dies before a range-for over it
+          // would run (AddressSanitizer: stack-use-after-scope).
+          const YAML::Node list_node = g->second;
+          for (const YAML::Node& v : list_node) {
             std::string s;
             SILMOCAP_RETURN_IF_ERROR(ScalarOrError(v, path, "grid." + k, &s));
             values.push_back(s);
