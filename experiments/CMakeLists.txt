@@ -13,6 +13,7 @@ silmocap_add_library(silmocap_experiments
     method_paper_auto.cc
     method_taylor.cc
     render_cache.cc
+    render_cache_key.cc
     performer_audit.cc
     report.cc
     review_html.cc
@@ -30,6 +31,7 @@ silmocap_add_library(silmocap_experiments
     sweep.cc
     sweep_local.cc
     svg_chart.cc
+    sweep_slurm.cc
     taylor_baseline.cc
   DEPS silmocap_core silmocap_synth silmocap_solver silmocap_eval
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json
@@ -59,7 +61,8 @@ target_link_libraries(performer_audit PRIVATE silmocap_experiments silmocap_warn
 set_target_properties(performer_audit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 silmocap_add_test(silmocap_experiments_test
-  SRCS config_test.cc option_tables_test.cc report_pages_test.cc
+  SRCS config_test.cc option_tables_test.cc render_cache_test.cc
+       report_pages_test.cc
   DEPS silmocap_experiments yaml-cpp nlohmann_json::nlohmann_json
 )
 silmocap_add_benchmark(pipeline_bench

@@ -1,7 +1,12 @@
 #include "experiments/render_cache.h"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <system_error>
@@ -9,7 +14,9 @@
 #include <fmt/format.h>
 
 #include "core/progress.h"
+#include "core/text_parse.h"
 #include "experiments/build_info.h"
+#include "experiments/render_cache_key.h"
 #include "synth/render_sequence.h"
 
 namespace silmocap {
@@ -23,7 +30,83 @@ bool RenderComplete(const fs::path& dir) {
   return fs::exists(dir / "truth.jsonl", ec) && fs::exists(dir / "sequence.json", ec);
 }
 
+std::string HostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0) return "host";
+  return name;
+}
+
+// An exclusive lock on <cache>/<key>.lock, held while one process renders that key: the others
+// wait, then find the render complete, instead of each rendering the same frames (on a cluster,
+// every task of a sweep over solver keys wants the same render at once). flock works across
+// processes of one host and, on Linux, over NFS (emulated with byte-range locks), the usual
+// shared filesystem of a cluster's cache. A lock file rather than a render job the array depends
+// on: the cache key is known only inside each run (it hashes file contents), the lock also serves
+// the local backend and two sweeps over one cache, and a killed holder releases it with its
+// process (the file stays, empty and harmless).
+class RenderLock {
+ public:
+  static StatusOr<RenderLock> Acquire(const fs::path& path) {
+    const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) return Internal("render cache {}: cannot open lock file", path.string());
+    while (flock(fd, LOCK_EX) != 0) {
+      if (errno != EINTR) {
+        close(fd);
+        return Internal("render cache {}: cannot lock", path.string());
+      }
+    }
+    return RenderLock(fd);
+  }
+  RenderLock(RenderLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+  RenderLock& operator=(RenderLock&&) = delete;
+  RenderLock(const RenderLock&) = delete;
+  RenderLock& operator=(const RenderLock&) = delete;
+  ~RenderLock() {
+    if (fd_ >= 0) close(fd_);  // closing releases the flock
+  }
+
+ private:
+  explicit RenderLock(int fd) : fd_(fd) {}
+  int fd_ = -1;
+};
+
 }  // namespace
+
+std::string RenderTempName(const std::string& key, const std::string& host, long pid) {
+  return fmt::format("{}.tmp.{}.{}", key, host, pid);
+}
+
+int RemoveStaleRenderTemps(const std::string& cache_dir,
+                           const std::string& host,
+                           double max_age_hours_other_hosts) {
+  std::error_code ec;
+  int removed = 0;
+  const auto now = fs::file_time_type::clock::now();
+  for (const fs::directory_entry& e : fs::directory_iterator(cache_dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const size_t tmp = name.find(".tmp.");
+    if (tmp == std::string::npos || !e.is_directory(ec)) continue;
+    // <key>.tmp.<host>.<pid>: the pid after the last dot, the host between.
+    const std::string rest = name.substr(tmp + 5);
+    const size_t dot = rest.rfind('.');
+    bool stale = false;
+    if (dot != std::string::npos && rest.substr(0, dot) == host) {
+      long pid = 0;
+      // A renderer on this host that no longer runs (kill(pid, 0) fails with ESRCH).
+      stale = ParseInteger(rest.substr(dot + 1), &pid) && pid > 0 &&
+              kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+    } else {
+      // Another host's (a cluster node's; its processes cannot be asked) or an old-style name:
+      // stale once nothing has been written to it for a long time.
+      const auto written = fs::last_write_time(e.path(), ec);
+      const double age_h =
+          ec ? 0.0 : std::chrono::duration<double, std::ratio<3600>>(now - written).count();
+      stale = !ec && age_h > max_age_hours_other_hosts;
+    }
+    if (stale && fs::remove_all(e.path(), ec) > 0 && !ec) ++removed;
+  }
+  return removed;
+}
 
 std::string SourceOr(const std::string& source_dir) {
   return source_dir.empty() ? SourceDir() : source_dir;
@@ -46,21 +129,32 @@ StatusOr<std::string> EnsureRender(const ExperimentConfig& config,
   const std::string source = SourceOr(source_dir);
   const fs::path root =
       cache_dir.empty() ? fs::path(source) / "results" / "cache" : fs::path(cache_dir);
-  const fs::path final_dir = root / RenderHash(config);
+  RenderOptions render = config.render;
+  render.motion.path = ResolveDataPath(render.motion.path, source);
+  if (!render.background.empty() && render.background != "procedural") {
+    render.background = ResolveDataPath(render.background, source);
+  }
+  // Keyed by the render keys and the content of every file they name, so an overwritten clip
+  // or joint map renders anew.
+  SILMOCAP_ASSIGN_OR_RETURN(const std::string key, RenderCacheKey(render, RenderHash(config)));
+  const fs::path final_dir = root / key;
   if (was_cached != nullptr) *was_cached = true;
   if (RenderComplete(final_dir)) return final_dir.string();
   if (was_cached != nullptr) *was_cached = false;
   std::error_code ec;
   fs::create_directories(root, ec);
   if (ec) return Internal("render cache {}: cannot create: {}", root.string(), ec.message());
-  // A private temporary folder per process: concurrent sweeps may render the same hash.
-  const fs::path tmp = root / fmt::format("{}.tmp.{}", final_dir.filename().string(), getpid());
-  fs::remove_all(tmp, ec);
-  RenderOptions render = config.render;
-  render.motion.path = ResolveDataPath(render.motion.path, source);
-  if (!render.background.empty() && render.background != "procedural") {
-    render.background = ResolveDataPath(render.background, source);
+  SILMOCAP_ASSIGN_OR_RETURN(const RenderLock lock, RenderLock::Acquire(root / (key + ".lock")));
+  if (RenderComplete(final_dir)) {
+    if (was_cached != nullptr) *was_cached = true;  // rendered by the holder we waited for
+    return final_dir.string();
   }
+  // A private temporary folder per process: concurrent sweeps may render the same hash. Those a
+  // killed render left behind are removed first (they would otherwise stay forever).
+  const std::string host = HostName();
+  RemoveStaleRenderTemps(root.string(), host);
+  const fs::path tmp = root / RenderTempName(key, host, static_cast<long>(getpid()));
+  fs::remove_all(tmp, ec);
   std::unique_ptr<Progress> bar;
   if (show_progress) bar = std::make_unique<Progress>("render " + config.name, 0);
   StatusOr<RenderSummary> rendered = RenderSequence(

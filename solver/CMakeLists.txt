@@ -66,6 +66,7 @@ silmocap_add_test(silmocap_solver_test
     lift3d_test.cc
     performer_test.cc
     silhouette_test.cc
+    solve_video_test.cc
     tracked_solve_test.cc
     similarity_test.cc
     pose_prior_test.cc

@@ -4,6 +4,7 @@ silmocap_add_test(silmocap_e2e_test
   SRCS harness_e2e_test.cc joint_limits_truth_test.cc report_e2e_test.cc solve_e2e_test.cc
        tracking_e2e_test.cc
   DEPS silmocap_experiments silmocap_synth silmocap_solver silmocap_eval nlohmann_json::nlohmann_json
+  LABEL e2e
 )
 add_dependencies(silmocap_e2e_test silmocap)
 
@@ -14,3 +15,10 @@ add_test(NAME browser_pages
                  ${PROJECT_BINARY_DIR}/browser_test
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(browser_pages PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# `sweep --backend slurm` against scripts/slurm-local's single-node Slurm (skipped without Slurm).
+silmocap_add_test(silmocap_slurm_test
+  SRCS slurm_e2e_test.cc
+  DEPS silmocap_experiments
+  LABEL e2e
+)
+add_dependencies(silmocap_slurm_test silmocap)
