@@ -155,6 +155,7 @@ std::string ToJsonLine(const SolvedFrame& f) {
   o["frame"] = f.frame;
   o["status"] = std::string(FrameStatusName(f.status));
   o["keyframe"] = f.keyframe;
+  if (f.refined) o["refined"] = true;
   o["joints2d"] = Joints2d(f.joints2d);
   o["joints3d"] = Joints3d(f.joints3d);
   o["params"] = Params(f.params);
@@ -229,6 +230,10 @@ StatusOr<SolvedFrame> ParseSolvedFrame(const std::string& line, const std::strin
   if (!status.ok()) return status.status().WithContext(where);
   f.status = *status;
   f.keyframe = o["keyframe"].get<bool>();
+  if (o.contains("refined")) {
+    if (!o["refined"].is_boolean()) return DataLoss("{}: 'refined' is not a boolean", where);
+    f.refined = o["refined"].get<bool>();
+  }
   SILMOCAP_RETURN_IF_ERROR(ReadJoints2d(o["joints2d"], &f.joints2d, where));
   SILMOCAP_RETURN_IF_ERROR(ReadJoints3d(o["joints3d"], &f.joints3d, where));
   SILMOCAP_RETURN_IF_ERROR(

@@ -18,6 +18,9 @@ namespace silmocap {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A true ankle this close to its lowest height is on the ground (foot_skate_pct_height).
+constexpr double kFootContactM = 0.02;
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 double WrappedAbsDiffDeg(double a, double b) { return std::fabs(WrapDeg180(a - b)); }
@@ -206,7 +209,15 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
                         double height_m,
                         const MetricsOptions& options) {
   SubsetMetrics m;
-  std::vector<double> j_px, j_pct, ang, mpjae, pa, accel;
+  std::vector<double> j_px, j_pct, ang, mpjae, pa, accel, skate;
+  // The lowest true height of each ankle over the clip (foot contact, see foot_skate_pct_height).
+  constexpr std::array<Joint, 2> kAnkles = {Joint::kLeftAnkle, Joint::kRightAnkle};
+  std::array<double, 2> lowest = {kInf, kInf};
+  for (const FrameSamples& f : all) {
+    for (int a = 0; a < 2; ++a) {
+      lowest[a] = std::min(lowest[a], f.truth->joints3d[Index(kAnkles[a])].y);
+    }
+  }
   std::array<std::vector<double>, kNumSegments> seg_j2d, seg_ang, seg_mpjae;
   int pck5 = 0, pck10 = 0, time_n = 0;
   double time_sum = 0.0;
@@ -262,6 +273,18 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
         all[next->second].scored) {
       accel.push_back(100.0 * AccelErrorM(all[prev->second], f, all[next->second]) / height_m);
     }
+    if (prev != index_of_frame.end() && all[prev->second].scored) {
+      const FrameSamples& b = all[prev->second];
+      for (int a = 0; a < 2; ++a) {
+        const int j = Index(kAnkles[a]);
+        if (f.truth->joints3d[j].y > lowest[a] + kFootContactM ||
+            b.truth->joints3d[j].y > lowest[a] + kFootContactM) {
+          continue;
+        }
+        const glm::dvec3 d = f.solved->joints3d[j] - b.solved->joints3d[j];
+        skate.push_back(100.0 * std::hypot(d.x, d.z) / height_m);
+      }
+    }
   }
   m.miss_rate = Rate(m.missed_frames, m.frames);
   m.joint2d_err_px = ComputeErrorStats(j_px);
@@ -281,6 +304,13 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
     double sum = 0.0;
     for (double a : accel) sum += a;
     m.accel_err_pct_height = sum / accel.size();
+  }
+  if (skate.empty()) {
+    m.foot_skate_pct_height = kNaN;
+  } else {
+    double sum = 0.0;
+    for (double v : skate) sum += v;
+    m.foot_skate_pct_height = sum / skate.size();
   }
   m.time_ms_per_frame = time_n > 0 ? time_sum / time_n : kNaN;
   for (int i = 0; i < kNumSegments; ++i) {
@@ -322,6 +352,7 @@ void AddSubset(const std::string& prefix,
   out->emplace_back(prefix + "orientation_accuracy", m.orientation_accuracy);
   out->emplace_back(prefix + "joint_limit_violation_rate", m.joint_limit_violation_rate);
   out->emplace_back(prefix + "accel_err_pct_height", m.accel_err_pct_height);
+  out->emplace_back(prefix + "foot_skate_pct_height", m.foot_skate_pct_height);
   out->emplace_back(prefix + "time_ms_per_frame", m.time_ms_per_frame);
   for (int i = 0; i < kNumSegments; ++i) {
     const std::string seg = prefix + "segment." + std::string(SegmentName(SegmentAt(i))) + ".";

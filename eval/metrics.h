@@ -113,6 +113,12 @@ struct SubsetMetrics {
   // subset) of |second difference of estimated joints - that of true joints|, both root-aligned
   // (pelvis subtracted per frame), in % of height per frame^2. NaN when no triple exists.
   double accel_err_pct_height = 0.0;
+  // Foot skate: for each ankle, over pairs of consecutive scored frames (t-1, t, t in the subset)
+  // on both of which the TRUE ankle is within 2 cm of its lowest height (y) over the
+  // clip's truth, the horizontal (x, z) distance the estimated ankle moved (camera frame, not
+  // root-aligned), in % of height per frame; the mean over such pairs and both ankles. NaN when
+  // no pair exists.
+  double foot_skate_pct_height = 0.0;
   double time_ms_per_frame = 0.0;  // mean SolvedFrame::time_ms over the solved frames in the subset
   std::array<SegmentMetrics, kNumSegments> segment{};
 };
@@ -171,7 +177,7 @@ void SetUserInputs(const InputCounts& inputs, int baseline_inputs, SequenceMetri
 //   joint2d_err_px.{mean,median,p95}, joint2d_err_pct_height.{mean,median,p95},
 //   pck_0.05, pck_0.10, angle2d_err_deg.{...}, mpjae_deg.{...}, pa_mpjpe_pct_height.{...},
 //   depth_dir_error_rate, depth_dir_count, lr_swap_rate, orientation_accuracy,
-//   joint_limit_violation_rate, accel_err_pct_height,
+//   joint_limit_violation_rate, accel_err_pct_height, foot_skate_pct_height,
 //   time_ms_per_frame, segment.<segment>.{joint2d_err_pct_height.*, angle2d_err_deg.*,
 //   mpjae_deg.*, depth_dir_error_rate},
 // then (top level only) silhouette_{iou,precision,recall,f_measure}.{mean,median,p95},

@@ -273,6 +273,27 @@ TEST(ComputeSequenceMetrics, AccelerationErrorOfOneJitteredFrame) {
   EXPECT_NEAR(m->all.accel_err_pct_height, 100.0 * (0.02 / 14.0) / body.Height(), 1e-9);
 }
 
+TEST(ComputeSequenceMetrics, FootSkateIsTheHorizontalDriftOfAGroundedAnkle) {
+  const BodyDimensions body = Table1Body();
+  auto truth = Sequence(4, body);  // the pelvis, and so both ankles, slide 1 cm per frame in x
+  std::vector<SolvedFrame> solved;
+  for (const auto& t : truth) solved.push_back(PerfectSolve(t));
+  // The true right ankle leaves the ground (5 cm up) after frame 0: no right pair counts.
+  for (int t = 1; t < 4; ++t) truth[t].joints3d[Index(Joint::kRightAnkle)].y += 0.05;
+  // The estimated left ankle also moves 3 cm in depth on the last frame: its three pairs drift
+  // 1 cm, 1 cm and hypot(1, 3) cm.
+  solved[3].joints3d[Index(Joint::kLeftAnkle)].z += 0.03;
+  auto m = ComputeSequenceMetrics(truth, solved, body);
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  const double expected = 100.0 * (0.01 + 0.01 + std::hypot(0.01, 0.03)) / 3.0 / body.Height();
+  EXPECT_NEAR(m->all.foot_skate_pct_height, expected, 1e-9);
+  // Without any grounded pair it is NaN.
+  for (auto& t : truth) t.joints3d[Index(Joint::kLeftAnkle)].y += 0.05 * t.frame;
+  m = ComputeSequenceMetrics(truth, solved, body);
+  ASSERT_TRUE(m.ok());
+  EXPECT_TRUE(std::isnan(m->all.foot_skate_pct_height));
+}
+
 TEST(ComputeSequenceMetrics, KeyFrameSubsetSeesOnlyKeyFrames) {
   const BodyDimensions body = Table1Body();
   const auto truth = Sequence(4, body);
@@ -390,6 +411,7 @@ TEST(Flatten, StableNamesIncludingTheHarnessKeys) {
                                "depth_dir_error_rate",
                                "lr_swap_rate",
                                "accel_err_pct_height",
+                               "foot_skate_pct_height",
                                "silhouette_iou.mean",
                                "time_ms_per_frame",
                                "segment.left_upper_arm.mpjae_deg.mean",

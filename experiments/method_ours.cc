@@ -22,8 +22,11 @@ class OursMethod : public RunMethod {
     SILMOCAP_ASSIGN_OR_RETURN(
         out.inputs,
         SimulateSequenceUser(c.truth, c.key_frames, automatic, c.true_body, c.user, &out.counts));
+    SequenceDecisions decisions;
     SILMOCAP_ASSIGN_OR_RETURN(
-        out.solved, SolveSequence3d(c.sequence, c.keyframe_indices, out.inputs, c.config.solver));
+        out.solved,
+        SolveSequence3d(c.sequence, c.keyframe_indices, out.inputs, c.config.solver, &decisions));
+    if (decisions.refined) out.refine = decisions.refine;
     return out;
   }
 };

@@ -1,5 +1,6 @@
 // ours_auto: the sequence solver (solver/sequence_solver.h) with no user input at all: it
-// tracks the clip, infers the orientation, the sides and every depth sign, and lifts every frame.
+// tracks the clip, infers the orientation, the sides and every depth sign, lifts every frame and
+// (solver.refine.enabled) refines the clip's motion (solver/refine.h).
 #include "experiments/run_method.h"
 
 namespace silmocap {
@@ -13,8 +14,12 @@ class OursAutoMethod : public RunMethod {
 
   StatusOr<MethodOutput> Run(const MethodContext& c) const override {
     MethodOutput out;
+    SequenceDecisions decisions;
     SILMOCAP_ASSIGN_OR_RETURN(
-        out.solved, SolveSequence3d(c.sequence, c.keyframe_indices, UserInputs{}, c.config.solver));
+        out.solved,
+        SolveSequence3d(
+            c.sequence, c.keyframe_indices, UserInputs{}, c.config.solver, &decisions));
+    if (decisions.refined) out.refine = decisions.refine;
     return out;
   }
 };

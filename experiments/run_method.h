@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,6 +44,9 @@ struct MethodOutput {
   std::vector<SolvedFrame> solved;
   InputCounts counts;
   UserInputs inputs;  // what the (simulated) user stated; written as inputs_<name>.yaml
+  // The clip refinement's summary (solver/refine.h), for the methods that refine; written as
+  // refine_iterations, refine_final_cost and refine_time_ms_per_frame in summary.json.
+  std::optional<RefineSummary> refine;
 };
 
 class RunMethod {

@@ -42,6 +42,12 @@ Json MethodJson(const ScoredMethod& m, const RunRecord& run) {
   // input is the user's clicks) plus this method's own stage, over all frames.
   const double n = std::max(1, run.frames);
   j["time_ms_per_frame"] = ((m.uses_2d_pass ? run.time_2d_ms : 0.0) + m.method_ms) / n;
+  if (m.output.refine.has_value()) {
+    const RefineSummary& r = *m.output.refine;
+    j["refine_iterations"] = r.iterations;
+    j["refine_final_cost"] = NumberOrNull(r.final_cost);
+    j["refine_time_ms_per_frame"] = NumberOrNull(r.time_ms / std::max(1, r.frames));
+  }
   return j;
 }
 

@@ -45,13 +45,14 @@ silmocap_add_library(silmocap_solver
     occlusion_evidence.cc
     orientation_inference.cc
     pose_prior.cc
+    refine.cc
     ${CMAKE_CURRENT_BINARY_DIR}/builtin_pose_prior.cc
     sequence_options.cc
     sequence_solver.cc
     torso_width.cc
     track2d.cc
   DEPS silmocap_core
-  PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json
+  PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json Ceres::ceres
 )
 silmocap_add_test(silmocap_solver_test
   SRCS
@@ -72,9 +73,10 @@ silmocap_add_test(silmocap_solver_test
     chain_viterbi_test.cc
     depth_signs_test.cc
     track2d_test.cc
-  DEPS silmocap_solver ${OpenCV_LIBS} nlohmann_json::nlohmann_json
+    refine_test.cc
+  DEPS silmocap_solver ${OpenCV_LIBS} nlohmann_json::nlohmann_json Ceres::ceres
 )
 silmocap_add_benchmark(silmocap_solver_bench
-  SRCS fit2d_bench.cc segmentation_bench.cc
+  SRCS fit2d_bench.cc segmentation_bench.cc refine_bench.cc
   DEPS silmocap_solver ${OpenCV_LIBS}
 )

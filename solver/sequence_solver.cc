@@ -197,6 +197,57 @@ void PropagateCorrections(const std::vector<bool>& is_key,
   }
 }
 
+// The continuous refinement (solver/refine.h) of the lifted frames `out`, in place: each refined
+// frame's parameters, 3D joints, 2D joints (the refined pose projected, Eq. 4), segments and
+// scale. The user's joints are clicks, the user's directions fixed sides.
+StatusOr<RefineSummary> RefineSolved(const SequenceTrack& track,
+                                     const std::vector<const KeyframeInput*>& stated,
+                                     const std::vector<SegmentSigns>& signs,
+                                     const SolverOptions& options,
+                                     std::vector<SolvedFrame>* out) {
+  const int n = static_cast<int>(out->size());
+  const BodyDimensions& body = options.lift3d.body;
+  std::vector<RefineFrame> frames(n);
+  for (int t = 0; t < n; ++t) {
+    const SolvedFrame& f = (*out)[t];
+    RefineFrame& r = frames[t];
+    r.usable = f.status == FrameStatus::kOk && f.scale > 0.0;
+    if (!r.usable) continue;
+    r.initial = f.params;
+    r.scale = f.scale;
+    if (t < static_cast<int>(track.silhouettes.size()) && track.silhouettes[t].mask.width > 0) {
+      r.silhouette = &track.silhouettes[t];
+    }
+    for (int i = 0; i < kNumSegments; ++i) r.signs[i] = signs[t][i] >= 0 ? 1 : -1;
+    if (stated[t] != nullptr) {
+      r.clicked_px = stated[t]->joints_px;
+      for (int i = 0; i < kNumSegments; ++i) {
+        if (!stated[t]->direction[i].has_value()) continue;
+        r.user_direction[i] = true;
+        r.signs[i] = *stated[t]->direction[i] == DepthDirection::kToward ? 1 : -1;
+      }
+    }
+  }
+  SILMOCAP_ASSIGN_OR_RETURN(RefineResult result, RefineSequence(frames, body, options.refine));
+  for (int t = 0; t < n; ++t) {
+    if (!result.refined[t]) continue;
+    SolvedFrame& f = (*out)[t];
+    // Angles back to their canonical ranges (the refinement unwraps them over time); the yaw and
+    // the head's own angle survive the round trip.
+    f.params = ToParams(ToSkeleton(result.params[t]));
+    f.joints3d = ForwardKinematics(f.params, body);
+    f.scale = result.scale[t];
+    for (int j = 0; j < kNumJoints; ++j) f.joints2d[j] = ProjectToImage(f.joints3d[j], f.scale);
+    for (int i = 0; i < kNumSegments; ++i) {
+      const Segment seg = SegmentAt(i);
+      f.segments[i].angle_deg = f.params.angle_deg(seg);
+      f.segments[i].foreshortening = std::cos(f.params.tilt_deg(seg) / kRadToDeg);
+    }
+    f.refined = true;
+  }
+  return result.summary;
+}
+
 }  // namespace
 
 SequenceRecorder::SequenceRecorder(const SolverOptions& options)
@@ -240,9 +291,11 @@ StatusOr<SequenceTrack> TrackSequence(const std::vector<SequenceObservation>& ob
   const int n = static_cast<int>(track.frames.size());
   track.cues.resize(n);
   track.occlusion.resize(n);
+  track.silhouettes.resize(n);
   for (int t = 0; t < n; ++t) {
     const SequenceObservation& o = observations[t];
     if (track.frames[t].status == FrameStatus::kOk) {
+      track.silhouettes[t] = o.silhouette;
       track.occlusion[t] = MeasureOcclusion(
           o.silhouette, o.interior_edges, track.frames[t].pose, options.fit2d.torso_depth_ratio);
     }
@@ -359,6 +412,14 @@ StatusOr<std::vector<SolvedFrame>> SolveSequence3d(const SequenceTrack& track,
   if (decisions != nullptr) {
     decisions->orientation = orientation;
     decisions->signs = signs;
+  }
+  if (options.refine.enabled) {
+    SILMOCAP_ASSIGN_OR_RETURN(const RefineSummary summary,
+                              RefineSolved(track, stated, signs, options, &out));
+    if (decisions != nullptr) {
+      decisions->refined = summary.frames > 0;
+      decisions->refine = summary;
+    }
   }
   return out;
 }

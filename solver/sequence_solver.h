@@ -23,6 +23,7 @@
 #include "solver/depth_signs.h"
 #include "solver/occlusion_evidence.h"
 #include "solver/orientation_inference.h"
+#include "solver/refine.h"
 #include "solver/track2d.h"
 
 namespace silmocap {
@@ -71,6 +72,9 @@ struct SequenceTrack {
   std::vector<OrientationCues> cues;
   std::vector<OcclusionEvidence> occlusion;  // per frame, on the tracked identities
   PosePrior2d prior;                         // solver.sequence.pose_prior, as resolved
+  // Per frame, the observed silhouette (empty mask without a performer): what the refinement
+  // (solver/refine.h) fits.
+  std::vector<NormalizedSilhouette> silhouettes;
   double fps = 25.0;
   double time_ms = 0.0;  // tracking time (not part of any determinism check)
 };
@@ -84,12 +88,15 @@ StatusOr<SequenceTrack> TrackSequence(const std::vector<SequenceObservation>& ob
 struct SequenceDecisions {
   std::vector<OrientationEstimate> orientation;
   std::vector<SegmentSigns> signs;
+  bool refined = false;   // solver.refine.enabled and some frame was refined
+  RefineSummary refine;  // when refined
 };
 
 // Stage 2: one SolvedFrame per frame of `track`, in order. Frames with a performer are all
 // lifted (status kOk); `keyframes` (indices into the track) are marked as key frames. `inputs`:
 // an orientation is a hard constraint on its frame, a direction on its frame, joints replace
-// the tracked 2D joints on their frame. `decisions` may be null.
+// the tracked 2D joints on their frame. `decisions` may be null. With solver.refine.enabled, every
+// lifted frame is then refined over the clip (solver/refine.h) and marked `refined`.
 StatusOr<std::vector<SolvedFrame>> SolveSequence3d(const SequenceTrack& track,
                                                    const std::vector<int>& keyframes,
                                                    const UserInputs& inputs,

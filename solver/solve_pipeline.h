@@ -21,6 +21,7 @@
 #include "solver/keyframes.h"
 #include "solver/lift3d.h"
 #include "solver/performer.h"
+#include "solver/refine.h"
 #include "solver/sequence_solver.h"
 #include "solver/silhouette.h"
 
@@ -42,6 +43,8 @@ struct SolverOptions {
   PerformerOptions performer;
   // The sequence solver (solver/sequence_solver.h): tracking, orientation, sides, depth signs.
   SequenceOptions sequence;
+  // The sequence solver's continuous 3D refinement over the clip (solver/refine.h).
+  RefineOptions refine;
   // Checks every field against SolverOptionsTable() ("solver.<stage>.<key> = ...").
   Status Validate() const;
 };

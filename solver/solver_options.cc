@@ -16,6 +16,7 @@ const OptionTable<SolverOptions>& SolverOptionsTable() {
     t->Nest(&O::tracking, TrackerOptionsTable());
     t->Nest(&O::performer, PerformerOptionsTable());
     t->Nest(&O::sequence, SequenceOptionsTable());
+    t->Nest(&O::refine, RefineOptionsTable());
     t->Enum("interpolation",
             &O::interpolation,
             ParseInterpolationMode,

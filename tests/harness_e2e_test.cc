@@ -65,7 +65,8 @@ StatusOr<RunSummary> RunAndRead(const ExperimentConfig& config, const fs::path& 
   return ReadRunSummary(out.string());
 }
 
-// summary.json without the timing fields (any key whose last component starts with "time_").
+// summary.json without the timing fields (any key whose last component starts with "time_" or
+// holds "_time_", as refine_time_ms_per_frame).
 nlohmann::json WithoutTimings(nlohmann::json j) {
   if (!j.is_object()) return j;
   nlohmann::json out = nlohmann::json::object();
@@ -73,7 +74,7 @@ nlohmann::json WithoutTimings(nlohmann::json j) {
     const std::string& key = it.key();
     const size_t dot = key.rfind('.');
     const std::string last = dot == std::string::npos ? key : key.substr(dot + 1);
-    if (last.rfind("time_", 0) == 0) continue;
+    if (last.rfind("time_", 0) == 0 || last.find("_time_") != std::string::npos) continue;
     out[key] = WithoutTimings(it.value());
   }
   return out;

@@ -1,0 +1,286 @@
+#include "solver/refine.h"
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include <ceres/gradient_checker.h>
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "core/option_table.h"
+#include "solver/refine_costs.h"
+#include "solver/refine_testing.h"
+
+namespace silmocap {
+namespace {
+
+using refine_internal::TiltIndex;
+using refine_testing::MeanAngleErrorDeg;
+using refine_testing::ModelSilhouette;
+using refine_testing::TestPose;
+
+constexpr double kScale = 250.0;  // image px per metre: a 1.75 m body is 437 px tall
+
+// Every limb's direction turned by 15 degrees (12 in the image plane, 9 out of it: the two
+// combine to about 15 for these tilts), alternately either way.
+PoseParams Perturbed(const PoseParams& p, double scale = 1.0) {
+  PoseParams q = p;
+  int k = 0;
+  for (Segment s : kLimbSegments) {
+    const double sign = (k++ % 2 == 0) ? 1.0 : -1.0;
+    q.set_angle_deg(s, p.angle_deg(s) + sign * 12.0 * scale);
+    q.set_tilt_deg(s, p.tilt_deg(s) + sign * 9.0 * scale);
+  }
+  return q;
+}
+
+RefineFrame FrameOf(const PoseParams& initial,
+                    const NormalizedSilhouette* silhouette,
+                    const PoseParams& truth) {
+  RefineFrame f;
+  f.usable = true;
+  f.initial = initial;
+  f.scale = kScale;
+  f.silhouette = silhouette;
+  for (int i = 0; i < kNumSegments; ++i) {
+    f.signs[i] = truth.tilt_deg(SegmentAt(i)) >= 0.0 ? 1 : -1;
+  }
+  return f;
+}
+
+TEST(RefineSequence, RecoversAPoseFromItsOwnSilhouetteFrom15DegreesOff) {
+  const BodyDimensions body = Table1Body();
+  const PoseParams truth = TestPose(0);
+  const NormalizedSilhouette sil = ModelSilhouette(truth, body, kScale);
+  const PoseParams start = Perturbed(truth);
+  ASSERT_GT(MeanAngleErrorDeg(start, truth), 12.0);
+  RefineOptions options;
+  options.max_iterations = 200;
+  options.limit_weight = 0.0;
+  options.boundary_samples = 256;
+  StatusOr<RefineResult> r = RefineSequence({FrameOf(start, &sil, truth)}, body, options);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const double err = MeanAngleErrorDeg(r->params[0], truth);
+  // Measured: 0.6 deg MPJAE over the 10 segments (from 14.8 deg).
+  EXPECT_LT(err, 1.0) << "start " << MeanAngleErrorDeg(start, truth);
+  EXPECT_TRUE(r->refined[0]);
+}
+
+// Central differences against the Jets, at a pose a few degrees off the silhouette's own.
+void ExpectGradientsMatch(const ceres::CostFunction& cost,
+                          std::vector<double*> blocks,
+                          double tolerance) {
+  ceres::NumericDiffOptions nd;
+  const ceres::GradientChecker checker(
+      &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), nd);
+  ceres::GradientChecker::ProbeResults results;
+  EXPECT_TRUE(checker.Probe(blocks.data(), tolerance, &results)) << results.error_log;
+}
+
+TEST(RefineCosts, GradientsMatchNumericDifferences) {
+  using namespace refine_internal;
+  const BodyDimensions body = Table1Body();
+  const PoseParams truth = TestPose(0);
+  const NormalizedSilhouette sil = ModelSilhouette(truth, body, kScale);
+  PoseParams p = Perturbed(truth, 0.3);
+  PoseParams p2 = Perturbed(truth, -0.2), p3 = Perturbed(truth, 0.1);
+  double scale_mul = 1.02;
+  RefineOptions options;
+  const SilhouetteField field(sil, 64);
+  std::unique_ptr<ceres::CostFunction> silhouette(MakeSilhouetteCost(&field, body, kScale, options));
+  ExpectGradientsMatch(*silhouette, {p.v.data(), &scale_mul}, 1e-4);
+  std::unique_ptr<ceres::CostFunction> temporal(MakeTemporalCost(0.3));
+  ExpectGradientsMatch(*temporal, {p.v.data(), p2.v.data(), p3.v.data()}, 1e-6);
+  // Outside the limits: a knee bent forward.
+  PoseParams bad = truth;
+  bad.set_angle_deg(Segment::kLeftLowerLeg, truth.angle_deg(Segment::kLeftUpperLeg) + 40.0);
+  std::unique_ptr<ceres::CostFunction> limit(MakeLimitCost(1.0, 5.0));
+  ExpectGradientsMatch(*limit, {bad.v.data()}, 1e-4);
+  std::unique_ptr<ceres::CostFunction> click(
+      MakeClickCost(body, Joint::kLeftWrist, glm::dvec2(300.0, 200.0), kScale, 100.0));
+  ExpectGradientsMatch(*click, {p.v.data(), &scale_mul}, 1e-6);
+  SignCost sign;
+  for (int i = 1; i < kNumSegments; ++i) {
+    sign.sign[i] = -1.0;  // every positive tilt is on the wrong side
+    sign.weight[i] = 10.0;
+  }
+  std::unique_ptr<ceres::CostFunction> signs(MakeSignCost(sign));
+  ExpectGradientsMatch(*signs, {p.v.data()}, 1e-6);
+}
+
+// A 24-frame clip of TestPose(t), its silhouettes, and a start with seeded noise on every
+// angle.
+struct NoisyClip {
+  std::vector<PoseParams> truth;
+  std::vector<NormalizedSilhouette> silhouettes;
+  std::vector<RefineFrame> frames;
+};
+NoisyClip MakeNoisyClip(int n, double noise_deg, uint32_t seed) {
+  const BodyDimensions body = Table1Body();
+  NoisyClip c;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, noise_deg);
+  for (int t = 0; t < n; ++t) c.truth.push_back(TestPose(t));
+  for (int t = 0; t < n; ++t) c.silhouettes.push_back(ModelSilhouette(c.truth[t], body, kScale));
+  for (int t = 0; t < n; ++t) {
+    PoseParams start = c.truth[t];
+    for (int i = 3; i < PoseParams::kSize; ++i) start.v[i] += noise(rng);
+    c.frames.push_back(FrameOf(start, &c.silhouettes[t], c.truth[t]));
+  }
+  return c;
+}
+
+// Mean norm of the error of the joints' acceleration (m per frame^2) against the truth.
+double AccelErrorM(const std::vector<PoseParams>& p, const std::vector<PoseParams>& truth) {
+  const BodyDimensions body = Table1Body();
+  double sum = 0.0;
+  int count = 0;
+  for (size_t t = 1; t + 1 < p.size(); ++t) {
+    const auto a = ForwardKinematics(p[t - 1], body), b = ForwardKinematics(p[t], body),
+               c = ForwardKinematics(p[t + 1], body);
+    const auto ta = ForwardKinematics(truth[t - 1], body), tb = ForwardKinematics(truth[t], body),
+               tc = ForwardKinematics(truth[t + 1], body);
+    for (int j = 0; j < kNumJoints; ++j) {
+      sum += glm::length((a[j] - 2.0 * b[j] + c[j]) - (ta[j] - 2.0 * tb[j] + tc[j]));
+      ++count;
+    }
+  }
+  return sum / count;
+}
+
+TEST(RefineSequence, TheTemporalTermLowersJitter) {
+  const NoisyClip clip = MakeNoisyClip(24, 4.0, 7);
+  const BodyDimensions body = Table1Body();
+  RefineOptions without;
+  without.temporal_weight = 0.0;
+  RefineOptions with;
+  with.temporal_weight = 0.5;
+  StatusOr<RefineResult> a = RefineSequence(clip.frames, body, without);
+  StatusOr<RefineResult> b = RefineSequence(clip.frames, body, with);
+  ASSERT_TRUE(a.ok() && b.ok());
+  std::vector<PoseParams> start;
+  for (const RefineFrame& f : clip.frames) start.push_back(f.initial);
+  const double e0 = AccelErrorM(start, clip.truth);
+  const double ea = AccelErrorM(a->params, clip.truth);
+  const double eb = AccelErrorM(b->params, clip.truth);
+  // Measured (4 deg noise on every angle): start 0.040 m, silhouette alone 0.021 m, with the
+  // temporal term 0.008 m: less than half.
+  EXPECT_LT(eb, 0.5 * ea) << "start " << e0 << " without " << ea << " with " << eb;
+}
+
+TEST(RefineSequence, AClickedJointIsHonouredWithinOnePixel) {
+  const BodyDimensions body = Table1Body();
+  const PoseParams truth = TestPose(0);
+  const NormalizedSilhouette sil = ModelSilhouette(truth, body, kScale);
+  RefineFrame f = FrameOf(truth, &sil, truth);
+  const glm::dvec2 wrist =
+      ProjectToImage(ForwardKinematics(truth, body)[Index(Joint::kLeftWrist)], kScale);
+  const glm::dvec2 click = wrist + glm::dvec2(12.0, -8.0);
+  f.clicked_px[Joint::kLeftWrist] = click;
+  StatusOr<RefineResult> r = RefineSequence({f}, body, RefineOptions{});
+  ASSERT_TRUE(r.ok());
+  const glm::dvec2 got =
+      ProjectToImage(ForwardKinematics(r->params[0], body)[Index(Joint::kLeftWrist)], kScale);
+  EXPECT_LT(glm::length(got - click), 1.0) << got.x << "," << got.y;
+}
+
+TEST(RefineSequence, AUserDirectionIsNeverCrossed) {
+  const BodyDimensions body = Table1Body();
+  PoseParams truth = TestPose(0);
+  // The silhouette shows the upper arm 25 degrees out of the plane, away from the camera; the
+  // start and the user say it points toward the camera.
+  truth.set_tilt_deg(Segment::kLeftUpperArm, -25.0);
+  const NormalizedSilhouette sil = ModelSilhouette(truth, body, kScale);
+  PoseParams start = truth;
+  start.set_tilt_deg(Segment::kLeftUpperArm, 2.0);
+  RefineFrame f = FrameOf(start, &sil, truth);
+  const int arm = Index(Segment::kLeftUpperArm);
+  f.signs[arm] = 1;
+  f.user_direction[arm] = true;
+  RefineOptions options;
+  options.allow_sign_cross = true;
+  StatusOr<RefineResult> r = RefineSequence({f}, body, options);
+  ASSERT_TRUE(r.ok());
+  EXPECT_GE(r->params[0].tilt_deg(Segment::kLeftUpperArm), 0.0);
+  // Without the user's statement and with crossing allowed, the silhouette's length decides
+  // only |tilt|: the side is free and either is fine; with crossing forbidden the side holds
+  // within the margin.
+  f.user_direction[arm] = false;
+  options.allow_sign_cross = false;
+  StatusOr<RefineResult> kept = RefineSequence({f}, body, options);
+  ASSERT_TRUE(kept.ok());
+  EXPECT_GE(kept->params[0].tilt_deg(Segment::kLeftUpperArm), -options.sign_margin_deg - 0.5);
+}
+
+TEST(RefineSequence, WindowedMatchesTheFullBatch) {
+  const NoisyClip clip = MakeNoisyClip(24, 3.0, 11);
+  const BodyDimensions body = Table1Body();
+  RefineOptions full;
+  full.window_frames = 100;
+  RefineOptions windowed;
+  windowed.window_frames = 12;
+  windowed.window_overlap = 4;
+  StatusOr<RefineResult> a = RefineSequence(clip.frames, body, full);
+  StatusOr<RefineResult> b = RefineSequence(clip.frames, body, windowed);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->summary.windows, 1);
+  EXPECT_EQ(b->summary.windows, 3);
+  double worst = 0.0;
+  for (size_t t = 0; t < clip.truth.size(); ++t) {
+    worst = std::max(worst, MeanAngleErrorDeg(a->params[t], b->params[t]));
+  }
+  // Measured: 0.2 deg at worst (mean over the segments of one frame).
+  EXPECT_LT(worst, 1.0);
+}
+
+TEST(RefineSequence, IsDeterministicOnOneAndTwoThreads) {
+  const NoisyClip clip = MakeNoisyClip(30, 3.0, 5);
+  const BodyDimensions body = Table1Body();
+  RefineOptions one;
+  one.window_frames = 12;
+  one.window_overlap = 4;
+  RefineOptions two = one;
+  two.num_threads = 2;
+  StatusOr<RefineResult> a = RefineSequence(clip.frames, body, one);
+  StatusOr<RefineResult> b = RefineSequence(clip.frames, body, two);
+  StatusOr<RefineResult> c = RefineSequence(clip.frames, body, two);
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  for (size_t t = 0; t < clip.truth.size(); ++t) {
+    EXPECT_EQ(0, std::memcmp(a->params[t].v.data(), b->params[t].v.data(), sizeof(double) * 23));
+    EXPECT_EQ(0, std::memcmp(b->params[t].v.data(), c->params[t].v.data(), sizeof(double) * 23));
+  }
+  EXPECT_EQ(a->summary.final_cost, b->summary.final_cost);
+}
+
+TEST(RefineOptions, BadValuesAreRejectedNamingTheKey) {
+  struct Case {
+    const char* key;
+    void (*set)(RefineOptions*);
+  };
+  const Case cases[] = {
+      {"solver.refine.silhouette_weight", [](RefineOptions* o) { o->silhouette_weight = -1.0; }},
+      {"solver.refine.temporal_weight", [](RefineOptions* o) { o->temporal_weight = -0.1; }},
+      {"solver.refine.joint_weight", [](RefineOptions* o) { o->joint_weight = -5.0; }},
+      {"solver.refine.max_iterations", [](RefineOptions* o) { o->max_iterations = 0; }},
+      {"solver.refine.window_overlap",
+       [](RefineOptions* o) {
+         o->window_frames = 10;
+         o->window_overlap = 10;
+       }},
+      {"solver.refine.num_threads", [](RefineOptions* o) { o->num_threads = 0; }},
+  };
+  EXPECT_TRUE(RefineOptions{}.Validate().ok());
+  for (const Case& c : cases) {
+    RefineOptions o;
+    c.set(&o);
+    const Status s = o.Validate();
+    EXPECT_FALSE(s.ok()) << c.key;
+    EXPECT_NE(s.message().find(c.key), std::string::npos) << s.message();
+  }
+  RefineOptions o;
+  EXPECT_FALSE(RefineOptionsTable().Set(&o, "solver.refine.limit_weight", "-2").ok());
+}
+
+}  // namespace
+}  // namespace silmocap
