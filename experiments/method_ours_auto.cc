@@ -17,8 +17,7 @@ class OursAutoMethod : public RunMethod {
     SequenceDecisions decisions;
     SILMOCAP_ASSIGN_OR_RETURN(
         out.solved,
-        SolveSequence3d(
-            c.sequence, c.keyframe_indices, UserInputs{}, c.config.solver, &decisions));
+        SolveSequence3d(c.sequence, c.keyframe_indices, UserInputs{}, c.config.solver, &decisions));
     if (decisions.refined) out.refine = decisions.refine;
     return out;
   }

@@ -136,6 +136,16 @@ SilhouetteField::SilhouetteField(const NormalizedSilhouette& silhouette, int bou
   }
 }
 
+SilhouetteField::SilhouetteField(const NormalizedSilhouette& silhouette,
+                                 std::vector<double> distance,
+                                 std::vector<glm::dvec2> boundary)
+    : silhouette_(&silhouette), distance_(std::move(distance)), boundary_(std::move(boundary)) {
+  const BitMask& m = silhouette.mask;
+  SILMOCAP_CHECK(distance_.size() == static_cast<size_t>(m.width) * m.height);
+  grid_ = std::make_unique<ceres::Grid2D<double, 1>>(distance_.data(), 0, m.height, 0, m.width);
+  interpolator_ = std::make_unique<ceres::BiCubicInterpolator<ceres::Grid2D<double, 1>>>(*grid_);
+}
+
 bool LimitCost::operator()(const double* p, double* r) const {
   PoseParams params;
   std::copy(p, p + kP, params.v.begin());

@@ -44,9 +44,9 @@ void BM_Refine40(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(state.iterations() * kFrames);
-  state.counters["ms_per_frame"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * kFrames * 1e-3,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ms_per_frame"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kFrames * 1e-3,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["ceres_iterations"] = iterations;
 }
 BENCHMARK(BM_Refine40)->Unit(benchmark::kMillisecond)->UseRealTime();

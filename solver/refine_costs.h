@@ -22,7 +22,9 @@ inline constexpr double kDeg = M_PI / 180.0;
 inline constexpr int kP = PoseParams::kSize;
 
 // Index of segment i's angle and tilt in PoseParams::v (the head has the torso's tilt).
-inline int AngleIndex(int segment) { return segment == 0 ? 3 : (segment == 1 ? 4 : 7 + 2 * (segment - 2)); }
+inline int AngleIndex(int segment) {
+  return segment == 0 ? 3 : (segment == 1 ? 4 : 7 + 2 * (segment - 2));
+}
 inline int TiltIndex(int segment) { return segment <= 1 ? 5 : 8 + 2 * (segment - 2); }
 
 // core/pose.h's DirectionFromAngles, TorsoLeftFromYaw and ForwardKinematics for any scalar.
@@ -49,9 +51,10 @@ void Joints3d(const T* p, const BodyDimensions& body, std::array<std::array<T, 3
                                  c * v0[1] - u[0] * v0[0] - u[2] * v0[2] + axis[1] * k,
                                  c * v0[2] + axis[2] * k};
   auto& J = *j;
-  auto set = [&](Joint joint, const std::array<T, 3>& base, const std::array<T, 3>& dir, double len) {
-    J[Index(joint)] = {base[0] + len * dir[0], base[1] + len * dir[1], base[2] + len * dir[2]};
-  };
+  auto set =
+      [&](Joint joint, const std::array<T, 3>& base, const std::array<T, 3>& dir, double len) {
+        J[Index(joint)] = {base[0] + len * dir[0], base[1] + len * dir[1], base[2] + len * dir[2]};
+      };
   const std::array<T, 3> pelvis = {p[0], p[1], p[2]};
   J[Index(Joint::kPelvis)] = pelvis;
   set(Joint::kNeck, pelvis, d[1], body.length(Segment::kTorso));
@@ -71,6 +74,11 @@ void Joints3d(const T* p, const BodyDimensions& body, std::array<std::array<T, 3
 class SilhouetteField {
  public:
   explicit SilhouetteField(const NormalizedSilhouette& silhouette, int boundary_samples);
+  // Any field on the silhouette's canvas (row-major, one value per pixel) and boundary points:
+  // for gradient checks on a smooth field.
+  SilhouetteField(const NormalizedSilhouette& silhouette,
+                  std::vector<double> distance,
+                  std::vector<glm::dvec2> boundary);
   template <typename T>
   T Distance(const T& u, const T& v) const {
     T f;

@@ -16,28 +16,31 @@
 namespace silmocap::refine_testing {
 
 // Frame t of a slow swing (period 25 frames): every limb 10 to 30 degrees out of the image
-// plane, either side; the torso turned 30 degrees; the pelvis at image pixel (320, 240) at
-// s = 250 px/m, drifting right.
+// plane, either side, apart from the others on the image and bent 30 to 45 degrees at the elbows
+// and knees (so that the silhouette shows where they are); the torso turned 30 degrees; the pelvis
+// at image pixel (320, 240) at s = 250 px/m, drifting right.
 inline PoseParams TestPose(int t) {
   const double w = std::sin(2.0 * M_PI * t / 25.0);
   PoseParams p;
   p.set_pelvis({1.28 + 0.004 * t, -0.96, 0.0});
   p.head_angle_deg() = 92.0;
   p.torso_angle_deg() = 90.0 + 2.0 * w;
-  p.torso_tilt_deg() = 5.0;
+  p.torso_tilt_deg() = 15.0;
   p.torso_yaw_deg() = 30.0;
   auto limb = [&](Segment s, double angle, double tilt) {
     p.set_angle_deg(s, angle);
     p.set_tilt_deg(s, tilt);
   };
-  limb(Segment::kLeftUpperArm, 235.0 + 10.0 * w, 20.0);
-  limb(Segment::kLeftLowerArm, 250.0 + 15.0 * w, 30.0);
-  limb(Segment::kRightUpperArm, 305.0 - 10.0 * w, -15.0);
-  limb(Segment::kRightLowerArm, 290.0 - 10.0 * w, 25.0);
-  limb(Segment::kLeftUpperLeg, 260.0 + 10.0 * w, 15.0);
-  limb(Segment::kLeftLowerLeg, 268.0 + 5.0 * w, -20.0);
-  limb(Segment::kRightUpperLeg, 282.0 - 10.0 * w, -10.0);
-  limb(Segment::kRightLowerLeg, 275.0 - 5.0 * w, 20.0);
+  // The performer's left is the image's right here (facing the camera, yaw 30): each limb
+  // points away from the body's midline, so that the silhouette shows it.
+  limb(Segment::kLeftUpperArm, 300.0 + 10.0 * w, 20.0);
+  limb(Segment::kLeftLowerArm, 345.0 + 15.0 * w, 30.0);
+  limb(Segment::kRightUpperArm, 240.0 - 10.0 * w, -15.0);
+  limb(Segment::kRightLowerArm, 195.0 - 10.0 * w, 25.0);
+  limb(Segment::kLeftUpperLeg, 290.0 + 6.0 * w, 15.0);
+  limb(Segment::kLeftLowerLeg, 260.0 + 5.0 * w, -20.0);
+  limb(Segment::kRightUpperLeg, 250.0 - 6.0 * w, -10.0);
+  limb(Segment::kRightLowerLeg, 280.0 - 5.0 * w, 20.0);
   return p;
 }
 

@@ -88,7 +88,7 @@ StatusOr<SequenceTrack> TrackSequence(const std::vector<SequenceObservation>& ob
 struct SequenceDecisions {
   std::vector<OrientationEstimate> orientation;
   std::vector<SegmentSigns> signs;
-  bool refined = false;   // solver.refine.enabled and some frame was refined
+  bool refined = false;  // solver.refine.enabled and some frame was refined
   RefineSummary refine;  // when refined
 };
 
