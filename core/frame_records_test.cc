@@ -85,6 +85,18 @@ TEST(SolvedFrame, JsonRoundTrip) {
   EXPECT_TRUE(back->segments[2].occluded);
   EXPECT_EQ(back->fit_score, 0.75);
   EXPECT_EQ(back->scale, 210.0);
+  EXPECT_FALSE(back->refined);
+}
+
+TEST(SolvedFrame, RefinedIsWrittenOnlyWhenTrue) {
+  SolvedFrame f;
+  EXPECT_EQ(ToJsonLine(f).find("refined"), std::string::npos);  // older readers see no change
+  f.refined = true;
+  const std::string line = ToJsonLine(f);
+  EXPECT_NE(line.find("\"refined\":true"), std::string::npos);
+  const StatusOr<SolvedFrame> back = ParseSolvedFrame(line, "poses.jsonl:1");
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_TRUE(back->refined);
 }
 
 TEST(ReadTruthFile, ReadsWholeFileAndNamesTheBadLine) {
