@@ -213,8 +213,7 @@ TEST(RefineSequence, TheTemporalTermLowersJitter) {
   const BodyDimensions body = Table1Body();
   RefineOptions without = TestOptions();
   without.temporal_weight = 0.0;
-  RefineOptions with = TestOptions();
-  with.temporal_weight = 0.5;
+  RefineOptions with = TestOptions();  // the default temporal_weight
   StatusOr<RefineResult> a = RefineSequence(clip.frames, body, without);
   StatusOr<RefineResult> b = RefineSequence(clip.frames, body, with);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -223,9 +222,10 @@ TEST(RefineSequence, TheTemporalTermLowersJitter) {
   const double e0 = AccelErrorM(start, clip.truth);
   const double ea = AccelErrorM(a->params, clip.truth);
   const double eb = AccelErrorM(b->params, clip.truth);
-  // Measured (4 deg noise on every angle): start 0.040 m, silhouette alone 0.021 m, with the
-  // temporal term 0.008 m: less than half.
-  EXPECT_LT(eb, 0.5 * ea) << "start " << e0 << " without " << ea << " with " << eb;
+  // Measured (4 deg noise on every angle): the start's joint-acceleration error is 0.11 m per
+  // frame^2, the silhouette alone leaves 0.075, with the temporal term 0.0009 (80 times less).
+  // Asserted: at most a tenth.
+  EXPECT_LT(eb, 0.1 * ea) << "start " << e0 << " without " << ea << " with " << eb;
 }
 
 TEST(RefineSequence, AClickedJointIsHonouredWithinOnePixel) {

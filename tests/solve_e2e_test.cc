@@ -294,7 +294,11 @@ TEST_F(SolveEndToEnd, CliMakesFramesWithUserJointsKeyFrames) {
   ASSERT_GT(poses->size(), 10u);
   EXPECT_TRUE((*poses)[7].keyframe);  // not on the every:10 grid: added for the user's joint
   EXPECT_FALSE((*poses)[6].keyframe);
-  EXPECT_NEAR((*poses)[7].joints2d[Index(Joint::kLeftWrist)].x, 100.0, 1e-9);
+  // The clip refinement (solver.refine, on) solves the frame with the click as a strong 2D point
+  // residual: the refined pose's wrist lands within 1 px of it, and the frame is marked.
+  const glm::dvec2 wrist = (*poses)[7].joints2d[Index(Joint::kLeftWrist)];
+  EXPECT_LT(glm::length(wrist - glm::dvec2(100.0, 120.0)), 1.0) << wrist.x << "," << wrist.y;
+  EXPECT_TRUE((*poses)[7].refined);
 }
 
 // poses.jsonl without the per-frame solver time (not part of determinism checks).
