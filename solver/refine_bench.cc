@@ -3,7 +3,7 @@
 // silhouettes of the refinement's own model. Counter ms_per_frame: wall time per frame.
 // BM_RefineClip/N: a whole clip of N frames in windows of 40 (the 25 silhouettes of one period
 // shared), with the process's peak resident memory (max_rss_mb; run each N in its own process,
-// --benchmark_filter=BM_RefineClip/200$, to compare clip lengths).
+// --benchmark_filter=BM_RefineClip/200/, to compare clip lengths).
 #include <sys/resource.h>
 
 #include <random>
