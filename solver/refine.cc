@@ -39,6 +39,10 @@ const OptionTable<RefineOptions>& RefineOptionsTable() {
               &O::joint_weight,
               InRange(0, 1e6),
               "weight of a clicked joint (per squared image pixel)");
+    t->Double("tracked_weight",
+              &O::tracked_weight,
+              InRange(0, 1e6),
+              "weight of the lift's own tracked 2D joints (per squared image pixel)");
     t->Double("sign_weight",
               &O::sign_weight,
               InRange(0, 1e6),
@@ -70,6 +74,7 @@ const OptionTable<RefineOptions>& RefineOptionsTable() {
                "frames shared by consecutive windows (< window_frames)");
     t->Integer("num_threads", &O::num_threads, InRange(1, 256), "windows solved in parallel")
         .hashed = false;
+    t->Bool("free_yaw", &O::free_yaw, "let the torso's yaw move (false: the orientation pass's)");
     t->Bool("free_scale", &O::free_scale, "one overall scale per window as an unknown");
     t->Bool("allow_sign_cross",
             &O::allow_sign_cross,
@@ -231,7 +236,11 @@ WindowResult SolveWindow(const std::vector<RefineFrame>& frames,
   for (int k = 0; k < n; ++k) {
     const RefineFrame& f = frames[index[k]];
     double* p = out.params[k].v.data();
-    problem.AddParameterBlock(p, kP);
+    if (options.free_yaw) {
+      problem.AddParameterBlock(p, kP);
+    } else {
+      problem.AddParameterBlock(p, kP, new ceres::SubsetManifold(kP, {6}));
+    }
     if (f.silhouette != nullptr && options.silhouette_weight > 0.0) {
       fields[k] = std::make_unique<SilhouetteField>(*f.silhouette, options.boundary_samples);
       problem.AddResidualBlock(
@@ -245,6 +254,17 @@ WindowResult SolveWindow(const std::vector<RefineFrame>& frames,
       if (options.joint_weight <= 0.0) break;
       problem.AddResidualBlock(
           MakeClickCost(body, joint, px, f.scale, options.joint_weight), nullptr, p, scale_mul);
+    }
+    if (f.has_tracked && options.tracked_weight > 0.0) {
+      for (int j = 0; j < kNumJoints; ++j) {
+        const Joint joint = static_cast<Joint>(j);
+        if (f.clicked_px.count(joint) != 0) continue;
+        problem.AddResidualBlock(
+            MakeClickCost(body, joint, f.tracked_px[j], f.scale, options.tracked_weight),
+            nullptr,
+            p,
+            scale_mul);
+      }
     }
     SignCost sign;
     bool any = false;

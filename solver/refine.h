@@ -45,6 +45,10 @@ struct RefineOptions {
   double limit_margin_deg = 5.0;
   // Weight of a clicked joint (per squared image pixel), [0, 1e6]: strong, so it holds to < 1 px.
   double joint_weight = 100.0;
+  // Weight of the lift's own 2D joints (the tracked pose the lift started from, per squared image
+  // pixel), [0, 1e6]: where the silhouette cannot tell (a limb over the torso), the tracking's
+  // interior edges and chain search still can.
+  double tracked_weight = 0.01;
   // Weight of the depth-sign hinge (per squared degree on the wrong side), [0, 1e6].
   double sign_weight = 10.0;
   // A tilt may cross to the other side by this much before the hinge acts (deg), [0, 90].
@@ -64,6 +68,10 @@ struct RefineOptions {
   // Windows solved in parallel, [1, 256]. Each window is one single-threaded Ceres solve and the
   // blend runs in frame order, so the output is the same for any count.
   int num_threads = 1;
+  // Let the torso's yaw move (false: each frame keeps the orientation pass's yaw; the silhouette
+  // sees only the torso's width, |cos yaw| with the depth ratio, which cannot tell a turn left
+  // from right or front from back).
+  bool free_yaw = false;
   // One overall scale per window as an unknown (the body's dimensions stay the model's).
   bool free_scale = false;
   // Let tilts cross to the other depth side (user directions never do).
@@ -82,6 +90,9 @@ struct RefineFrame {
   // The observed silhouette (may be null: no silhouette term on the frame).
   const NormalizedSilhouette* silhouette = nullptr;
   std::map<Joint, glm::dvec2> clicked_px;  // the user's joints (performer-sided, image px)
+  // The 2D joints the lift used (image px; all zero: none), for tracked_weight.
+  std::array<glm::dvec2, kNumJoints> tracked_px{};
+  bool has_tracked = false;
   // The discrete pass's depth side of each segment (+1: distal end nearer the camera, -1: away),
   // indexed by Segment; the head follows the torso.
   std::array<int, kNumSegments> signs{};

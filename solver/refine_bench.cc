@@ -29,7 +29,9 @@ std::vector<RefineFrame> NoisyFrames(int n, const std::vector<NormalizedSilhouet
     RefineFrame& f = frames[t];
     f.usable = true;
     f.initial = truth;
-    for (int i = 3; i < PoseParams::kSize; ++i) f.initial.v[i] += noise(rng);
+    for (int i = 3; i < PoseParams::kSize; ++i) {
+      if (i != 6) f.initial.v[i] += noise(rng);  // the yaw is the orientation pass's
+    }
     f.scale = kScale;
     f.silhouette = &period[t % period.size()];
     for (int i = 0; i < kNumSegments; ++i) f.signs[i] = truth.tilt_deg(SegmentAt(i)) >= 0 ? 1 : -1;

@@ -215,6 +215,8 @@ StatusOr<RefineSummary> RefineSolved(const SequenceTrack& track,
     if (!r.usable) continue;
     r.initial = f.params;
     r.scale = f.scale;
+    r.tracked_px = f.joints2d;
+    r.has_tracked = true;
     if (t < static_cast<int>(track.silhouettes.size()) && track.silhouettes[t].mask.width > 0) {
       r.silhouette = &track.silhouettes[t];
     }
