@@ -218,6 +218,55 @@ struct WindowResult {
   bool converged = true;
 };
 
+// The residuals of one frame on its own (all but the temporal term): silhouette, joint limits,
+// clicks, the tracked joints and the depth sides. `field` receives the frame's silhouette field,
+// which must outlive the solve.
+void AddFrameResiduals(const RefineFrame& f,
+                       const BodyDimensions& body,
+                       const RefineOptions& options,
+                       double* p,
+                       double* scale_mul,
+                       std::unique_ptr<refine_internal::SilhouetteField>* field,
+                       ceres::Problem* problem) {
+  using namespace refine_internal;
+  if (f.silhouette != nullptr && options.silhouette_weight > 0.0) {
+    *field = std::make_unique<SilhouetteField>(*f.silhouette, options.boundary_samples);
+    problem->AddResidualBlock(
+        MakeSilhouetteCost(field->get(), body, f.scale, options), nullptr, p, scale_mul);
+  }
+  if (options.limit_weight > 0.0) {
+    problem->AddResidualBlock(
+        MakeLimitCost(options.limit_weight, options.limit_margin_deg), nullptr, p);
+  }
+  for (const auto& [joint, px] : f.clicked_px) {
+    if (options.joint_weight <= 0.0) break;
+    problem->AddResidualBlock(
+        MakeClickCost(body, joint, px, f.scale, options.joint_weight), nullptr, p, scale_mul);
+  }
+  if (f.has_tracked && options.tracked_weight > 0.0) {
+    for (int j = 0; j < kNumJoints; ++j) {
+      const Joint joint = static_cast<Joint>(j);
+      if (f.clicked_px.count(joint) != 0) continue;
+      problem->AddResidualBlock(
+          MakeClickCost(body, joint, f.tracked_px[j], f.scale, options.tracked_weight),
+          nullptr,
+          p,
+          scale_mul);
+    }
+  }
+  SignCost sign;
+  bool any = false;
+  for (int i = 1; i < kNumSegments; ++i) {
+    const bool user = f.user_direction[i];
+    if (options.allow_sign_cross && !user) continue;
+    sign.sign[i] = f.signs[i] >= 0 ? 1.0 : -1.0;
+    sign.margin[i] = user ? 0.0 : options.sign_margin_deg;
+    sign.weight[i] = user ? std::max(100.0, 10.0 * options.sign_weight) : options.sign_weight;
+    any = any || sign.weight[i] > 0.0;
+  }
+  if (any) problem->AddResidualBlock(MakeSignCost(sign), nullptr, p);
+}
+
 // One window: frames[first, first + n) of a run, all usable, starting from `initial`.
 WindowResult SolveWindow(const std::vector<RefineFrame>& frames,
                          const std::vector<int>& index,
@@ -241,42 +290,7 @@ WindowResult SolveWindow(const std::vector<RefineFrame>& frames,
     } else {
       problem.AddParameterBlock(p, kP, new ceres::SubsetManifold(kP, {6}));
     }
-    if (f.silhouette != nullptr && options.silhouette_weight > 0.0) {
-      fields[k] = std::make_unique<SilhouetteField>(*f.silhouette, options.boundary_samples);
-      problem.AddResidualBlock(
-          MakeSilhouetteCost(fields[k].get(), body, f.scale, options), nullptr, p, scale_mul);
-    }
-    if (options.limit_weight > 0.0) {
-      problem.AddResidualBlock(
-          MakeLimitCost(options.limit_weight, options.limit_margin_deg), nullptr, p);
-    }
-    for (const auto& [joint, px] : f.clicked_px) {
-      if (options.joint_weight <= 0.0) break;
-      problem.AddResidualBlock(
-          MakeClickCost(body, joint, px, f.scale, options.joint_weight), nullptr, p, scale_mul);
-    }
-    if (f.has_tracked && options.tracked_weight > 0.0) {
-      for (int j = 0; j < kNumJoints; ++j) {
-        const Joint joint = static_cast<Joint>(j);
-        if (f.clicked_px.count(joint) != 0) continue;
-        problem.AddResidualBlock(
-            MakeClickCost(body, joint, f.tracked_px[j], f.scale, options.tracked_weight),
-            nullptr,
-            p,
-            scale_mul);
-      }
-    }
-    SignCost sign;
-    bool any = false;
-    for (int i = 1; i < kNumSegments; ++i) {
-      const bool user = f.user_direction[i];
-      if (options.allow_sign_cross && !user) continue;
-      sign.sign[i] = f.signs[i] >= 0 ? 1.0 : -1.0;
-      sign.margin[i] = user ? 0.0 : options.sign_margin_deg;
-      sign.weight[i] = user ? std::max(100.0, 10.0 * options.sign_weight) : options.sign_weight;
-      any = any || sign.weight[i] > 0.0;
-    }
-    if (any) problem.AddResidualBlock(MakeSignCost(sign), nullptr, p);
+    AddFrameResiduals(f, body, options, p, scale_mul, &fields[k], &problem);
     if (k >= 2 && options.temporal_weight > 0.0) {
       problem.AddResidualBlock(MakeTemporalCost(options.temporal_weight),
                                nullptr,
