@@ -1,7 +1,8 @@
 #include "solver/refine.h"
 
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <random>
 
 #include <ceres/gradient_checker.h>
@@ -315,8 +316,12 @@ TEST(RefineSequence, IsDeterministicOnOneAndTwoThreads) {
   StatusOr<RefineResult> c = RefineSequence(clip.frames, body, two);
   ASSERT_TRUE(a.ok() && b.ok() && c.ok());
   for (size_t t = 0; t < clip.truth.size(); ++t) {
-    EXPECT_EQ(0, std::memcmp(a->params[t].v.data(), b->params[t].v.data(), sizeof(double) * 23));
-    EXPECT_EQ(0, std::memcmp(b->params[t].v.data(), c->params[t].v.data(), sizeof(double) * 23));
+    for (int i = 0; i < PoseParams::kSize; ++i) {  // bit for bit
+      EXPECT_EQ(std::bit_cast<uint64_t>(a->params[t].v[i]),
+                std::bit_cast<uint64_t>(b->params[t].v[i]));
+      EXPECT_EQ(std::bit_cast<uint64_t>(b->params[t].v[i]),
+                std::bit_cast<uint64_t>(c->params[t].v[i]));
+    }
   }
   EXPECT_EQ(a->summary.final_cost, b->summary.final_cost);
 }
