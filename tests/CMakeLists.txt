@@ -14,7 +14,7 @@ add_test(NAME browser_pages
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/browser_test.sh $<TARGET_FILE:silmocap>
                  ${PROJECT_BINARY_DIR}/browser_test
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(browser_pages PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(browser_pages PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS e2e)
 # `sweep --backend slurm` against scripts/slurm-local's single-node Slurm (skipped without Slurm).
 silmocap_add_test(silmocap_slurm_test
   SRCS slurm_e2e_test.cc
