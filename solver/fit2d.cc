@@ -74,15 +74,10 @@ class Fitter {
     return ComposePose2d(pelvis_, height_px_, segments_, width_ratio_, options_.torso_depth_ratio);
   }
   std::vector<ModelRect> AllRects(const Pose2d& p) const {
-    std::vector<ModelRect> out;
-    for (int i = 0; i < kNumSegments; ++i)
-      out.push_back(SegmentRect(p, body_, px_per_m_, SegmentAt(i)));
-    return out;
+    return AllSegmentRects(p, body_, px_per_m_);
   }
   std::vector<ModelRect> Rects(const Pose2d& p, std::initializer_list<Segment> segs) const {
-    std::vector<ModelRect> out;
-    for (Segment seg : segs) out.push_back(SegmentRect(p, body_, px_per_m_, seg));
-    return out;
+    return SegmentRects(p, body_, px_per_m_, segs);
   }
   // Makes every segment in `fixed` static.
   void Freeze(std::initializer_list<Segment> fixed) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <initializer_list>
 #include <vector>
 
 #include "core/body_model.h"
@@ -29,6 +30,25 @@ inline ModelRect SegmentRect(const Pose2d& pose,
   r.width_px = body.diameter(seg) * s;
   if (seg == Segment::kTorso && pose.torso_width_ratio >= 0.0) r.width_px *= pose.torso_width_ratio;
   return r;
+}
+
+// The rectangles of `segs` of `pose`, in that order.
+inline std::vector<ModelRect> SegmentRects(const Pose2d& pose,
+                                           const BodyDimensions& body,
+                                           double s,
+                                           std::initializer_list<Segment> segs) {
+  std::vector<ModelRect> out;
+  for (Segment seg : segs) out.push_back(SegmentRect(pose, body, s, seg));
+  return out;
+}
+
+// The rectangles of all 10 segments of `pose`, in Segment order.
+inline std::vector<ModelRect> AllSegmentRects(const Pose2d& pose,
+                                              const BodyDimensions& body,
+                                              double s) {
+  std::vector<ModelRect> out;
+  for (int i = 0; i < kNumSegments; ++i) out.push_back(SegmentRect(pose, body, s, SegmentAt(i)));
+  return out;
 }
 
 // S of the full model over the whole silhouette (Sec. 3.3.1), not over a cropped fragment, unless

@@ -203,23 +203,7 @@ class TrackedFitter {
     auto score = [&]() {
       return scorer_.Score(Rects(Compose(), {Segment::kTorso, Segment::kHead}));
     };
-    double best = score();
-    for (double step = 8.0; step >= 1.0; step *= 0.5) {
-      const glm::dvec2 start = pelvis_;
-      glm::dvec2 best_pelvis = start;
-      for (const glm::dvec2 d : {glm::dvec2(-step, 0.0),
-                                 glm::dvec2(step, 0.0),
-                                 glm::dvec2(0.0, -step),
-                                 glm::dvec2(0.0, step)}) {
-        pelvis_ = start + d;
-        const double sc = score();
-        if (sc > best) {
-          best = sc;
-          best_pelvis = pelvis_;
-        }
-      }
-      pelvis_ = best_pelvis;
-    }
+    ShiftPelvis(score);
   }
 
   // Every limb chain: its start (prediction or fresh fit, on the first round), the windowed
@@ -375,17 +359,9 @@ class TrackedFitter {
     for (const LimbPair& pair : kPairs) SwapPair(pair, &q);
     return q;
   }
-  std::vector<ModelRect> AllRects() const {
-    const Pose2d p = Compose();
-    std::vector<ModelRect> out;
-    for (int i = 0; i < kNumSegments; ++i)
-      out.push_back(SegmentRect(p, body_, px_per_m_, SegmentAt(i)));
-    return out;
-  }
+  std::vector<ModelRect> AllRects() const { return AllSegmentRects(Compose(), body_, px_per_m_); }
   std::vector<ModelRect> Rects(const Pose2d& p, std::initializer_list<Segment> segs) const {
-    std::vector<ModelRect> out;
-    for (Segment seg : segs) out.push_back(SegmentRect(p, body_, px_per_m_, seg));
-    return out;
+    return SegmentRects(p, body_, px_per_m_, segs);
   }
   // Makes every segment but `moving` static (while only_torso_, no limb is drawn at all).
   void HoldAllBut(std::initializer_list<Segment> moving) {
@@ -474,7 +450,14 @@ class TrackedFitter {
   // paper fit's refinement, Fit2dOptions::refine_translation_px): strict improvements only.
   void Translate() {
     scorer_.SetStatic({});
-    double best = scorer_.Score(AllRects());
+    ShiftPelvis([&]() { return scorer_.Score(AllRects()); });
+  }
+
+  // The pelvis moved by +-t along x and y, t halving from 8 normalised pixels, keeping strict
+  // improvements of `score` only (TranslateTorso and Translate).
+  template <typename ScoreFn>
+  void ShiftPelvis(const ScoreFn& score) {
+    double best = score();
     for (double step = 8.0; step >= 1.0; step *= 0.5) {
       const glm::dvec2 start = pelvis_;
       glm::dvec2 best_pelvis = start;
@@ -483,7 +466,7 @@ class TrackedFitter {
                                  glm::dvec2(0.0, -step),
                                  glm::dvec2(0.0, step)}) {
         pelvis_ = start + d;
-        const double sc = scorer_.Score(AllRects());
+        const double sc = score();
         if (sc > best) {
           best = sc;
           best_pelvis = pelvis_;
