@@ -172,7 +172,7 @@ void BM_FullPipelineTracked(benchmark::State& state) {
             }) &
             tbb::make_filter<std::shared_ptr<ImageGray8>, int>(
                 tbb::filter_mode::parallel,
-                [&](std::shared_ptr<ImageGray8> mask) {
+                [&](const std::shared_ptr<ImageGray8>& mask) {
                   if (!mask) return 0;
                   StatusOr<Pose2d> pose = FitPose2d(*mask, fit);
                   benchmark::DoNotOptimize(pose);

@@ -23,7 +23,7 @@ const BoundingBox kParked{120, 90, 14, 16};                                 // f
 // for 40 frames, and an object that stands for the first 60 frames and then is gone: it is
 // in most warm-up samples, so the background learns it and its absence is a ghost.
 fs::path MakeScene() {
-  const fs::path dir = fs::path(::testing::TempDir()) / "silmocap_tracked_solve_scene";
+  fs::path dir = fs::path(::testing::TempDir()) / "silmocap_tracked_solve_scene";
   if (fs::exists(dir / fmt::format("{:06d}.png", kFrames - 1))) return dir;
   fs::create_directories(dir);
   const ImageRgb8 background = testing::MakeTexturedBackground(kWidth, kHeight, 5);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <numeric>
 #include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -39,7 +40,9 @@ JointNaming Expand(const NamingTemplate& t) {
   JointNaming n;
   n.name = t.name;
   n.description = t.description;
-  auto set = [&](Joint j, std::vector<std::string> names) { n.candidates[Index(j)] = names; };
+  auto set = [&](Joint j, std::vector<std::string> names) {
+    n.candidates[Index(j)] = std::move(names);
+  };
   set(Joint::kHeadTop, t.head_top);
   set(Joint::kNeck, t.neck);
   set(Joint::kLeftShoulder, Sided(t.shoulder, t.left));

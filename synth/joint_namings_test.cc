@@ -23,7 +23,7 @@ const std::string kNamings = kMocap + "namings/";
 constexpr int kSourceFrames = 24;
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = std::string(SILMOCAP_BINARY_DIR) + "/joint_namings_test_" + name;
+  std::string path = std::string(SILMOCAP_BINARY_DIR) + "/joint_namings_test_" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -157,11 +157,12 @@ TEST(JointMapAuto, NoFitNamesTheClosestNamingUnmatchedJointsAndNearNames) {
   o.path = path;
   const Status s = LoadMotionClip(o, Table1Body()).status();
   ASSERT_EQ(s.code(), StatusCode::kNotFound) << s.message();
+  const char* const kElbowMiss =
+      "left_elbow (no joint 'LeftForeArm'; closest in the clip: 'LeftFore_Arm2'";
   for (const char* part : {"joint map 'auto'",
                            "closest is mobu",
                            "13 of 14 joints matched",
-                           "left_elbow (no joint 'LeftForeArm'; closest in the clip: "
-                           "'LeftFore_Arm2'",
+                           kElbowMiss,
                            "mapping file"}) {
     EXPECT_NE(s.message().find(part), std::string::npos) << part << "\n" << s.message();
   }
