@@ -69,6 +69,7 @@ struct FrameSamples {
   std::array<bool, kNumSegments> depth_error{};
   int swaps = 0;
   bool orientation_correct = false;
+  double yaw_err_deg = kNaN;
   double limit_excess_deg = kNaN;
   FrameMetrics row;
 };
@@ -90,7 +91,7 @@ FrameSamples MeasureFrame(const FrameTruth& t,
   row.scored = fs.scored;
   if (!fs.scored) {
     row.joint2d_err_px = row.joint2d_err_pct_height = row.angle2d_err_deg = row.mpjae_deg =
-        row.pa_mpjpe_pct_height = kNaN;
+        row.pa_mpjpe_pct_height = row.torso_yaw_err_deg = kNaN;
     row.pck_005 = 0.0;
     return fs;
   }
@@ -176,6 +177,8 @@ FrameSamples MeasureFrame(const FrameTruth& t,
   // Orientation class and joint limits, from the estimate's own parameters.
   fs.orientation_correct = OrientationFromYaw(s->params.torso_yaw_deg()) == t.orientation;
   row.orientation_correct = fs.orientation_correct;
+  fs.yaw_err_deg = WrappedAbsDiffDeg(s->params.torso_yaw_deg(), t.params.torso_yaw_deg());
+  row.torso_yaw_err_deg = fs.yaw_err_deg;
   fs.limit_excess_deg = MaxJointLimitExcessDeg(ToSkeleton(s->params));
   row.joint_limit_excess_deg = fs.limit_excess_deg;
   return fs;
@@ -209,7 +212,7 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
                         double height_m,
                         const MetricsOptions& options) {
   SubsetMetrics m;
-  std::vector<double> j_px, j_pct, ang, mpjae, pa, accel, skate;
+  std::vector<double> j_px, j_pct, ang, mpjae, pa, accel, skate, yaw;
   // The lowest true height of each ankle over the clip (foot contact, see foot_skate_pct_height).
   constexpr std::array<Joint, 2> kAnkles = {Joint::kLeftAnkle, Joint::kRightAnkle};
   std::array<double, 2> lowest = {kInf, kInf};
@@ -265,6 +268,7 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
     m.lr_swap_count += f.swaps;
     m.lr_limb_count += static_cast<int>(kLimbs.size());
     if (f.orientation_correct) ++m.orientation_correct;
+    if (std::isfinite(f.yaw_err_deg)) yaw.push_back(f.yaw_err_deg);
     if (f.limit_excess_deg > options.joint_limit_tolerance_deg) ++m.joint_limit_violations;
     // Acceleration at this frame needs its two neighbours, both scored.
     auto prev = index_of_frame.find(f.truth->frame - 1);
@@ -297,6 +301,7 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
   m.depth_dir_error_rate = Rate(m.depth_dir_errors, m.depth_dir_count);
   m.lr_swap_rate = Rate(m.lr_swap_count, m.lr_limb_count);
   m.orientation_accuracy = Rate(m.orientation_correct, m.scored_frames);
+  m.torso_yaw_err_deg = ComputeErrorStats(yaw);
   m.joint_limit_violation_rate = Rate(m.joint_limit_violations, m.scored_frames);
   if (accel.empty()) {
     m.accel_err_pct_height = kNaN;
@@ -350,6 +355,7 @@ void AddSubset(const std::string& prefix,
   out->emplace_back(prefix + "depth_dir_count", m.depth_dir_count);
   out->emplace_back(prefix + "lr_swap_rate", m.lr_swap_rate);
   out->emplace_back(prefix + "orientation_accuracy", m.orientation_accuracy);
+  AddStats(prefix + "torso_yaw_err_deg", m.torso_yaw_err_deg, out);
   out->emplace_back(prefix + "joint_limit_violation_rate", m.joint_limit_violation_rate);
   out->emplace_back(prefix + "accel_err_pct_height", m.accel_err_pct_height);
   out->emplace_back(prefix + "foot_skate_pct_height", m.foot_skate_pct_height);
@@ -544,6 +550,7 @@ std::vector<std::pair<std::string, double>> Flatten(const FrameMetrics& f) {
       {"depth_dir_errors", static_cast<double>(f.depth_dir_errors)},
       {"lr_swaps", static_cast<double>(f.lr_swaps)},
       {"orientation_correct", f.orientation_correct ? 1.0 : 0.0},
+      {"torso_yaw_err_deg", f.torso_yaw_err_deg},
       {"joint_limit_excess_deg", f.joint_limit_excess_deg},
       {"time_ms", f.time_ms},
   };

@@ -106,6 +106,10 @@ struct SubsetMetrics {
   // class, over the scored frames.
   int orientation_correct = 0;
   double orientation_accuracy = 0.0;
+  // Per scored frame: |estimated - true torso yaw| (wrapped, degrees). The class accuracy above
+  // counts a yaw 5 degrees off as wrong where the truth is near a class boundary, and one 60 off
+  // as right inside a wide class; this is the error itself (a front/back flip reads ~180).
+  ErrorStats torso_yaw_err_deg;
   // Scored frames with a joint outside the limits table by more than the tolerance.
   int joint_limit_violations = 0;
   double joint_limit_violation_rate = 0.0;
@@ -139,6 +143,7 @@ struct FrameMetrics {
   int depth_dir_errors = 0;
   int lr_swaps = 0;  // swapped limbs out of 4
   bool orientation_correct = false;
+  double torso_yaw_err_deg = 0.0;       // |estimated - true torso yaw| (NaN for a miss)
   double joint_limit_excess_deg = 0.0;  // the largest excess over the limits (NaN for a miss)
   double time_ms = 0.0;
 };
@@ -177,9 +182,9 @@ void SetUserInputs(const InputCounts& inputs, int baseline_inputs, SequenceMetri
 //   joint2d_err_px.{mean,median,p95}, joint2d_err_pct_height.{mean,median,p95},
 //   pck_0.05, pck_0.10, angle2d_err_deg.{...}, mpjae_deg.{...}, pa_mpjpe_pct_height.{...},
 //   depth_dir_error_rate, depth_dir_count, lr_swap_rate, orientation_accuracy,
-//   joint_limit_violation_rate, accel_err_pct_height, foot_skate_pct_height,
-//   time_ms_per_frame, segment.<segment>.{joint2d_err_pct_height.*, angle2d_err_deg.*,
-//   mpjae_deg.*, depth_dir_error_rate},
+//   torso_yaw_err_deg.{mean,median,p95}, joint_limit_violation_rate, accel_err_pct_height,
+//   foot_skate_pct_height, time_ms_per_frame, segment.<segment>.{joint2d_err_pct_height.*,
+//   angle2d_err_deg.*, mpjae_deg.*, depth_dir_error_rate},
 // then (top level only) silhouette_{iou,precision,recall,f_measure}.{mean,median,p95},
 // inputs, inputs_orientation, inputs_directions, inputs_joints, baseline_inputs, input_ratio.
 // The order is fixed (not alphabetical) and the same for every sequence.
@@ -187,7 +192,8 @@ std::vector<std::pair<std::string, double>> Flatten(const SequenceMetrics& metri
 
 // One frames.csv row: frame, keyframe (0/1), scored (0/1), joint2d_err_px,
 // joint2d_err_pct_height, pck_0.05, angle2d_err_deg, mpjae_deg, pa_mpjpe_pct_height,
-// depth_dir_count, depth_dir_errors, lr_swaps, orientation_correct (0/1), joint_limit_excess_deg,
+// depth_dir_count, depth_dir_errors, lr_swaps, orientation_correct (0/1), torso_yaw_err_deg,
+// joint_limit_excess_deg,
 // time_ms. (The status string is FrameMetrics::
 // status.)
 std::vector<std::pair<std::string, double>> Flatten(const FrameMetrics& frame);

@@ -64,6 +64,11 @@ TEST(ComputeSequenceMetrics, OrientationAccuracyAndJointLimitViolations) {
   const auto flat = Flatten(*m);
   EXPECT_DOUBLE_EQ(Get(flat, "orientation_accuracy"), 0.75);
   EXPECT_DOUBLE_EQ(Get(flat, "joint_limit_violation_rate"), 0.25);
+  // The yaw error: 180 on the flipped frame, 0 elsewhere (the shank does not turn the torso).
+  EXPECT_NEAR(m->frames[1].torso_yaw_err_deg, 180.0, 1e-9);
+  EXPECT_NEAR(m->frames[0].torso_yaw_err_deg, 0.0, 1e-9);
+  EXPECT_NEAR(Get(flat, "torso_yaw_err_deg.mean"), 45.0, 1e-9);
+  EXPECT_NEAR(Get(flat, "torso_yaw_err_deg.median"), 0.0, 1e-9);
 }
 
 TEST(ComputeErrorStats, HandComputedQuantiles) {
@@ -432,8 +437,9 @@ TEST(Flatten, StableNamesIncludingTheHarnessKeys) {
   for (size_t i = 0; i < flat.size(); ++i) EXPECT_EQ(flat[i].first, flat2[i].first);
   const auto row = Flatten(m->frames[0]);
   EXPECT_EQ(row.front().first, "frame");
-  EXPECT_EQ(row.size(), 15u);
-  EXPECT_EQ(row[row.size() - 3].first, "orientation_correct");
+  EXPECT_EQ(row.size(), 16u);
+  EXPECT_EQ(row[row.size() - 4].first, "orientation_correct");
+  EXPECT_EQ(row[row.size() - 3].first, "torso_yaw_err_deg");
   EXPECT_EQ(row[row.size() - 2].first, "joint_limit_excess_deg");
 }
 

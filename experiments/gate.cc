@@ -45,6 +45,7 @@ constexpr MetricSpec kDefaultMetrics[] = {
     {"methods.ours_auto.joint2d_err_pct_height.median", true, 0.3, 0.10},
     {"methods.ours_auto.depth_dir_error_rate", true, 0.03, 0.10},
     {"methods.ours_auto.orientation_accuracy", false, 0.05, 0.0},
+    {"methods.ours_auto.torso_yaw_err_deg.median", true, 5.0, 0.20},
     {"methods.ours.mpjae_deg.mean", true, 1.0, 0.10},
     {"methods.ours.pa_mpjpe_pct_height.mean", true, 0.5, 0.10},
     {"methods.ours.inputs", true, 2.0, 0.10},

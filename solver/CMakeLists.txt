@@ -75,6 +75,7 @@ silmocap_add_test(silmocap_solver_test
     depth_signs_test.cc
     track2d_test.cc
     refine_test.cc
+    orientation_inference_test.cc
   DEPS silmocap_solver ${OpenCV_LIBS} nlohmann_json::nlohmann_json Ceres::ceres
 )
 silmocap_add_benchmark(silmocap_solver_bench

@@ -51,6 +51,16 @@ double FrameCost(const OrientationCues& c,
   // Forward is (sin yaw, 0, cos yaw) in the camera frame: travel and knees along +x say sin > 0.
   cost -= o.travel_weight * std::clamp(c.travel / o.travel_speed, -1.0, 1.0) * sn;
   cost -= o.knee_weight * std::clamp(c.knee_forward, -2.0, 2.0) * sn;
+  // Feet moving down the image: coming nearer, so facing the camera (forward has z = cos yaw > 0).
+  // Linear in cos yaw, like travel in sin yaw. (Tried: only the hemisphere, a step in cos yaw:
+  // the same on 7 of 8 azimuths of the rendered perspective walk, and worse at 225, where 0.74 of
+  // the frames were in class against 0.96; docs/decisions.md.)
+  const double rate = std::abs(c.approach);
+  if (rate > o.approach_min_rate) {
+    const double strength =
+        std::min(1.0, (rate - o.approach_min_rate) / (o.approach_rate - o.approach_min_rate));
+    cost -= o.approach_weight * strength * (c.approach > 0.0 ? cs : -cs);
+  }
   // The performer's left root lies cos(yaw) * offset along image x from the torso axis.
   cost -= o.attachment_weight * c.arms_attachment * (s.arms_a_left ? cs : -cs);
   cost -= o.attachment_weight * c.legs_attachment * (s.legs_a_left ? cs : -cs);

@@ -10,7 +10,11 @@
 // "which tracked arm (leg) is the left one". Two cues separate the mirror pair: where the two
 // tracked limbs hang from (in a frontal view the left shoulder and hip are on the image side
 // cos yaw says), and the occlusion order the image shows (the limb on the camera side covers
-// the other; see solver/occlusion_evidence.h).
+// the other; see solver/occlusion_evidence.h). A third holds through a perspective camera
+// only (real video, and the perspective renders): a performer walking toward a camera that is
+// above the feet grows about the horizon, so the feet move down the image, and people walk
+// forward: feet moving down say cos yaw > 0, moving up cos yaw < 0. Through an orthographic
+// camera, or for a performer moving in place, the feet stay on their line (see approach_*).
 //
 // Each frame's state is the torso yaw (one of `yaw_bins` bins over the circle) and, for the arms
 // and for the legs, which tracked identity is the performer's left. A Viterbi pass over the clip
@@ -41,6 +45,18 @@ struct OrientationInferenceOptions {
   double travel_weight = 2.0;
   // ... at full weight from this pelvis speed on (standing heights per second), (0, 10].
   double travel_speed = 0.25;
+  // Weight of the feet moving down or up the image (walking toward or away from a perspective
+  // camera), >= 0 ...
+  double approach_weight = 2.0;
+  // ... silent below this speed of the foot line (standing heights / s), [0, 10]: a dance in
+  // place moves it up to about 0.025 (paper_dance's truth, 90th percentile) ...
+  double approach_min_rate = 0.03;
+  // ... and at full weight from this speed, (approach_min_rate, 10]: a walk toward a camera at
+  // waist height, 6 m away, moves it about 0.06-0.12.
+  double approach_rate = 0.08;
+  // How far on either side of a frame the speed looks (s), (0, 10]: half of it smooths the foot
+  // line (a percentile over a stride's length), the other half spans the difference.
+  double approach_window_s = 1.0;
   // Weight of the direction a bent knee points (forward), >= 0.
   double knee_weight = 1.0;
   // Weight of where the tracked limbs hang from (in a frontal view), >= 0.
@@ -62,6 +78,9 @@ struct OrientationCues {
   bool usable = false;        // a performer was seen
   double width_ratio = -1.0;  // torso width / model width; < 0 = not measured
   double travel = 0.0;        // pelvis velocity along image x (standing heights / s)
+  // Speed of the silhouette's foot line down the image (standing heights / s): > 0 while the
+  // performer comes nearer a camera above the feet.
+  double approach = 0.0;
   double knee_forward = 0.0;  // sum over the legs of the knees' offset toward image x, [-2, 2]
   // Image-x offset of A's root minus B's (shoulders, hips) over twice the model's root offset at
   // the frame's scale: +-1 in a frontal view, 0 in profile.

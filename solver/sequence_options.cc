@@ -60,6 +60,31 @@ const OptionTable<OrientationInferenceOptions>& OrientationInferenceOptionsTable
               &O::travel_speed,
               InRangeOpenMin(0, 10),
               "pelvis speed of full travel weight (standing heights / s)");
+    t->Double("approach_weight",
+              &O::approach_weight,
+              InRange(0, 100),
+              "weight of the feet moving down or up the image (perspective approach)");
+    t->Double("approach_min_rate",
+              &O::approach_min_rate,
+              InRange(0, 10),
+              "foot-line speed below which it says nothing (standing heights / s)");
+    t->Double("approach_rate",
+              &O::approach_rate,
+              InRangeOpenMin(0, 10),
+              "foot-line speed of full approach weight (standing heights / s)");
+    t->Double("approach_window_s",
+              &O::approach_window_s,
+              InRangeOpenMin(0, 10),
+              "how far on either side of a frame the foot-line speed looks (s)");
+    t->Constraint([](const O& o) {
+      return o.approach_rate > o.approach_min_rate
+                 ? Status::Ok()
+                 : InvalidArgument(
+                       "solver.sequence.orientation.approach_rate = {}: must be > "
+                       "solver.sequence.orientation.approach_min_rate = {}",
+                       o.approach_rate,
+                       o.approach_min_rate);
+    });
     t->Double("knee_weight", &O::knee_weight, InRange(0, 100), "weight of where bent knees point");
     t->Double("attachment_weight",
               &O::attachment_weight,

@@ -33,12 +33,61 @@ void SwapPair(Segment upper, Segment lower, Pose2d* p) {
   }
 }
 
+// OrientationCues::approach of every frame: how fast the silhouette's foot line moves down the
+// image (standing heights per second), between the farthest performer frames within half of
+// `window_s` on either side. Through a perspective camera above the feet, a performer coming
+// nearer grows about the horizon, so the feet move down the image at (camera height / body
+// height) times the growth rate; a performer moving in place (a crouch, raised arms, a dance)
+// keeps the feet on the same line even where the silhouette's height changes by a third. The
+// foot line and the height are the `percentile` of the box's bottom and height within the other
+// half of `window_s` on either side of a frame: the foot on the ground, over a stride.
+std::vector<double> ApproachRates(const std::vector<SequenceObservation>& observations,
+                                  double fps,
+                                  double window_s,
+                                  double percentile) {
+  const int n = static_cast<int>(observations.size());
+  const int half = std::max(1, static_cast<int>(std::lround(0.5 * window_s * fps)));
+  auto ok = [&](int u) { return u >= 0 && u < n && observations[u].status == FrameStatus::kOk; };
+  std::vector<double> height(n, 0.0), foot(n, 0.0);
+  std::vector<double> h, b;
+  auto at = [&](std::vector<double>* v) {
+    std::sort(v->begin(), v->end());
+    return (*v)[std::min(v->size() - 1,
+                         static_cast<size_t>(std::lround(percentile * (v->size() - 1))))];
+  };
+  for (int t = 0; t < n; ++t) {
+    if (!ok(t)) continue;
+    h.clear();
+    b.clear();
+    for (int u = t - half; u <= t + half; ++u) {
+      if (!ok(u)) continue;
+      const NormalizedSilhouette& s = observations[u].silhouette;
+      h.push_back(s.box_height_px);
+      b.push_back(s.box_origin_px.y + s.box_height_px);
+    }
+    height[t] = at(&h);
+    foot[t] = at(&b);
+  }
+  std::vector<double> rate(n, 0.0);
+  for (int t = 0; t < n; ++t) {
+    if (!ok(t) || !(height[t] > 0.0)) continue;
+    int lo = t, hi = t;
+    for (int k = 1; k <= half; ++k) {
+      if (ok(t - k)) lo = t - k;
+      if (ok(t + k)) hi = t + k;
+    }
+    if (hi > lo) rate[t] = (foot[hi] - foot[lo]) / (hi - lo) * fps / height[t];
+  }
+  return rate;
+}
+
 // The cues of one tracked frame (solver/orientation_inference.h).
 OrientationCues CuesOf(const std::vector<TrackedFrame>& frames,
                        const SequenceObservation& observation,
                        const OcclusionEvidence& occlusion,
                        int t,
                        double fps,
+                       double approach,
                        const BodyDimensions& body) {
   OrientationCues c;
   const TrackedFrame& f = frames[t];
@@ -67,6 +116,7 @@ OrientationCues CuesOf(const std::vector<TrackedFrame>& frames,
                       frames[a].pose.joints_px[Index(Joint::kPelvis)].x;
     c.travel = dx / (b - a) * fps / height;
   }
+  c.approach = approach;
   // Knees point forward: each knee's offset along image x from its hip-ankle chord, in units of
   // a tenth of the height.
   for (Segment upper : {Segment::kLeftUpperLeg, Segment::kRightUpperLeg}) {
@@ -292,6 +342,10 @@ StatusOr<SequenceTrack> TrackSequence(const std::vector<SequenceObservation>& ob
   const BodyDimensions body = Table1Body(kModelHeightM, options.fit2d.torso_depth_ratio);
   const int n = static_cast<int>(track.frames.size());
   track.cues.resize(n);
+  const std::vector<double> approach = ApproachRates(observations,
+                                                     track.fps,
+                                                     options.sequence.orientation.approach_window_s,
+                                                     options.sequence.track.scale_percentile);
   track.occlusion.resize(n);
   track.silhouettes.resize(n);
   for (int t = 0; t < n; ++t) {
@@ -301,7 +355,7 @@ StatusOr<SequenceTrack> TrackSequence(const std::vector<SequenceObservation>& ob
       track.occlusion[t] = MeasureOcclusion(
           o.silhouette, o.interior_edges, track.frames[t].pose, options.fit2d.torso_depth_ratio);
     }
-    track.cues[t] = CuesOf(track.frames, o, track.occlusion[t], t, track.fps, body);
+    track.cues[t] = CuesOf(track.frames, o, track.occlusion[t], t, track.fps, approach[t], body);
   }
   track.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

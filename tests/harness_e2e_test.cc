@@ -6,9 +6,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -206,6 +208,66 @@ TEST(HarnessRun, OrientationPriorAppliesTheUsersOrientation) {
   EXPECT_EQ(on->Get("methods.paper.inputs_breakdown.directions"),
             off->Get("methods.paper.inputs_breakdown.directions"));
 }
+
+// Orientation inferred without any input (ours_auto), on a rendered walk of every class of
+// Sec. 3.4 (core/orientation.h): CMU 131_01's steady walk through a perspective camera at the
+// azimuth that puts the walker's mean yaw near the class centre (the walk drifts by about 15
+// degrees over these frames). A front/back (or left/right) flip reads 150-180 degrees of yaw
+// error. Asserted per class: the median torso yaw error is below 45 degrees; on the four classes
+// 67.5 degrees wide, also below 30 with more than half the frames in the true class. Measured
+// on 2026-12-22: medians 6-14 and 0.77-1.00 of the frames on those four; on the two profile
+// classes (45 degrees wide) the estimate leans toward frontal, medians 9 (right) and 28 (left)
+// with 0.62 and 0.37 of the frames in the class. Before the foot-line cue
+// (OrientationInferenceOptions::approach_*) the frontal classes were flipped: the same walk
+// facing the camera (azimuth 0, 82 frames) read 0.00 of its frames in class.
+struct ClassView {
+  const char* orientation;
+  int azimuth_deg;
+  bool profile;
+};
+
+// The parameter as ctest lists it.
+void PrintTo(const ClassView& v, std::ostream* os) {
+  *os << v.orientation << " at azimuth " << v.azimuth_deg;
+}
+
+class HarnessOrientation : public testing::TestWithParam<ClassView> {};
+
+TEST_P(HarnessOrientation, OursAutoInfersTheClassOfARenderedWalk) {
+  const ClassView& v = GetParam();
+  const std::string text = fmt::format(
+      "name: e2e_orientation_{}\n"
+      "motion: {{path: data/mocap/131_01.bvh, frames: \"100:160:1\", fps: 25}}\n"
+      "render: {{camera: perspective, azimuth_deg: {}, background: data/backgrounds/aloeL.jpg,\n"
+      "         size: 640x480, noise: 2.0, seed: 9}}\n"
+      "keyframes: \"every:10\"\n"
+      "user: {{click_noise_px: 2.0, seed: 11}}\n",
+      v.orientation,
+      v.azimuth_deg);
+  StatusOr<ExperimentConfig> config = LoadConfigString(text, "orientation_class");
+  ASSERT_TRUE(config.ok()) << config.status().message();
+  StatusOr<RunSummary> s = RunAndRead(*config, Scratch(std::string("class_") + v.orientation));
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_EQ(s->Get("methods.ours_auto.inputs"), 0);
+  const double yaw_err = s->Get("methods.ours_auto.torso_yaw_err_deg.median");
+  EXPECT_LT(yaw_err, 45.0) << v.orientation;
+  if (!v.profile) {
+    EXPECT_LT(yaw_err, 30.0) << v.orientation;
+    EXPECT_GT(s->Get("methods.ours_auto.orientation_accuracy"), 0.5) << v.orientation;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryClass,
+                         HarnessOrientation,
+                         testing::Values(ClassView{"forward_left", 26, false},
+                                         ClassView{"left", 82, true},
+                                         ClassView{"backward_left", 138, false},
+                                         ClassView{"backward_right", 206, false},
+                                         ClassView{"right", 262, true},
+                                         ClassView{"forward_right", 318, false}),
+                         [](const testing::TestParamInfo<ClassView>& param_info) {
+                           return std::string(param_info.param.orientation);
+                         });
 
 TEST(HarnessRun, TwoRunsAreIdenticalApartFromTimings) {
   const fs::path a = Scratch("det_a");
