@@ -51,8 +51,8 @@ struct OrientationInferenceOptions {
   // ... silent below this speed of the foot line (standing heights / s), [0, 10]: a dance in
   // place moves it up to about 0.025 (paper_dance's truth, 90th percentile) ...
   double approach_min_rate = 0.03;
-  // ... and at full weight from this speed, (approach_min_rate, 10]: a walk toward a camera at
-  // waist height, 6 m away, moves it about 0.06-0.12.
+  // ... and at full weight from this speed, (approach_min_rate, 10]: a walk toward a camera 1 m
+  // above the ground, 8 m from the walk's middle, moves it about 0.06-0.12.
   double approach_rate = 0.08;
   // How far on either side of a frame the speed looks (s), (0, 10]: half of it smooths the foot
   // line (a percentile over a stride's length), the other half spans the difference.
