@@ -48,26 +48,14 @@ std::vector<double> ApproachRates(const std::vector<SequenceObservation>& observ
   const int n = static_cast<int>(observations.size());
   const int half = std::max(1, static_cast<int>(std::lround(0.5 * window_s * fps)));
   auto ok = [&](int u) { return u >= 0 && u < n && observations[u].status == FrameStatus::kOk; };
-  std::vector<double> height(n, 0.0), foot(n, 0.0);
-  std::vector<double> h, b;
-  auto at = [&](std::vector<double>* v) {
-    std::sort(v->begin(), v->end());
-    return (*v)[std::min(v->size() - 1,
-                         static_cast<size_t>(std::lround(percentile * (v->size() - 1))))];
-  };
+  std::vector<double> heights(n), bottoms(n);
   for (int t = 0; t < n; ++t) {
-    if (!ok(t)) continue;
-    h.clear();
-    b.clear();
-    for (int u = t - half; u <= t + half; ++u) {
-      if (!ok(u)) continue;
-      const NormalizedSilhouette& s = observations[u].silhouette;
-      h.push_back(s.box_height_px);
-      b.push_back(s.box_origin_px.y + s.box_height_px);
-    }
-    height[t] = at(&h);
-    foot[t] = at(&b);
+    const NormalizedSilhouette& s = observations[t].silhouette;
+    heights[t] = s.box_height_px;
+    bottoms[t] = s.box_origin_px.y + s.box_height_px;
   }
+  const std::vector<double> height = WindowedPercentile(observations, heights, half, percentile);
+  const std::vector<double> foot = WindowedPercentile(observations, bottoms, half, percentile);
   std::vector<double> rate(n, 0.0);
   for (int t = 0; t < n; ++t) {
     if (!ok(t) || !(height[t] > 0.0)) continue;

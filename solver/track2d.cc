@@ -508,21 +508,9 @@ Pose2d AtScale(const Pose2d& p, double height_px) {
 // The sequence's standing height per frame (Track2dOptions::scale_percentile).
 std::vector<double> StandingHeights(const std::vector<SequenceObservation>& obs,
                                     const Track2dOptions& options) {
-  const int n = static_cast<int>(obs.size());
-  std::vector<double> out(n, 0.0);
-  for (int t = 0; t < n; ++t) {
-    std::vector<double> h;
-    for (int u = std::max(0, t - options.scale_window_frames);
-         u <= std::min(n - 1, t + options.scale_window_frames);
-         ++u) {
-      if (obs[u].status == FrameStatus::kOk) h.push_back(obs[u].silhouette.box_height_px);
-    }
-    if (h.empty()) continue;
-    std::sort(h.begin(), h.end());
-    out[t] = h[std::min(
-        h.size() - 1, static_cast<size_t>(std::lround(options.scale_percentile * (h.size() - 1))))];
-  }
-  return out;
+  std::vector<double> heights(obs.size());
+  for (size_t t = 0; t < obs.size(); ++t) heights[t] = obs[t].silhouette.box_height_px;
+  return WindowedPercentile(obs, heights, options.scale_window_frames, options.scale_percentile);
 }
 
 // Angles of segments the silhouette did not see, from the frames on either side where it did:
@@ -666,6 +654,26 @@ void SmoothAngles(const BodyDimensions& body, std::vector<TrackedFrame>* frames)
 }
 
 }  // namespace
+
+std::vector<double> WindowedPercentile(const std::vector<SequenceObservation>& observations,
+                                       const std::vector<double>& values,
+                                       int half_window,
+                                       double percentile) {
+  const int n = static_cast<int>(observations.size());
+  std::vector<double> out(n, 0.0);
+  std::vector<double> window;
+  for (int t = 0; t < n; ++t) {
+    window.clear();
+    for (int u = std::max(0, t - half_window); u <= std::min(n - 1, t + half_window); ++u) {
+      if (observations[u].status == FrameStatus::kOk) window.push_back(values[u]);
+    }
+    if (window.empty()) continue;
+    std::sort(window.begin(), window.end());
+    out[t] = window[std::min(window.size() - 1,
+                             static_cast<size_t>(std::lround(percentile * (window.size() - 1))))];
+  }
+  return out;
+}
 
 double ScorePose2d(const NormalizedSilhouette& silhouette,
                    const Pose2d& pose,

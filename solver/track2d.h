@@ -96,6 +96,16 @@ struct TrackedFrame {
   double score = 0.0;  // S of `pose` against the frame's silhouette
 };
 
+// Per frame t, the `percentile` ([0, 1]) of `values[u]` over the frames u within `half_window`
+// frames of t on either side where the performer was seen (observations[u].status == kOk); 0
+// where there is none. The sequence's standing height (box heights, Track2dOptions::scale_*) and
+// the orientation cue's foot line (solver/sequence_solver.cc) are such percentiles: a high one
+// over a stride ignores the frames where a stride or a crouch shortens the silhouette.
+std::vector<double> WindowedPercentile(const std::vector<SequenceObservation>& observations,
+                                       const std::vector<double>& values,
+                                       int half_window,
+                                       double percentile);
+
 // Tracks the whole sequence. `fit` are the paper fit's options (limits, divisions for fresh
 // fits, the torso depth ratio); `observations` are in frame order. `prior` (may be null: none)
 // is the arms' pose prior in the chain search.

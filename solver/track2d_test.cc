@@ -54,6 +54,24 @@ double MaxAngleError(const Pose2d& a, const Pose2d& b) {
   return worst;
 }
 
+TEST(WindowedPercentile, TakesThePercentileOverSeenFramesWithinTheWindow) {
+  // Five frames, the middle one without a performer (its value must not count).
+  std::vector<SequenceObservation> obs(5);
+  for (int t = 0; t < 5; ++t) obs[t].status = t == 2 ? FrameStatus::kNoPerformer : FrameStatus::kOk;
+  const std::vector<double> values = {10.0, 40.0, 1000.0, 20.0, 30.0};
+  // Half-window 1: frame 0 sees {10, 40}, frame 2 (no performer itself) {40, 20}, frame 4 {20, 30}.
+  const std::vector<double> high = WindowedPercentile(obs, values, 1, 1.0);
+  EXPECT_EQ(high, (std::vector<double>{40.0, 40.0, 40.0, 30.0, 30.0}));
+  const std::vector<double> low = WindowedPercentile(obs, values, 1, 0.0);
+  EXPECT_EQ(low, (std::vector<double>{10.0, 10.0, 20.0, 20.0, 20.0}));
+  // The whole clip: {10, 20, 30, 40}, the 0.9 percentile rounds to index 3.
+  const std::vector<double> all = WindowedPercentile(obs, values, 10, 0.9);
+  for (double v : all) EXPECT_EQ(v, 40.0);
+  // No seen frame within reach: 0.
+  for (SequenceObservation& o : obs) o.status = FrameStatus::kNoPerformer;
+  for (double v : WindowedPercentile(obs, values, 1, 0.5)) EXPECT_EQ(v, 0.0);
+}
+
 TEST(FitTrackedFrame, RecoversADrawnPoseFromAPerturbedPrediction) {
   const Drawn d = DrawPose(Walking());
   StatusOr<NormalizedSilhouette> n = NormalizeSilhouette(d.mask, 200);
