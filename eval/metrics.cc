@@ -69,7 +69,6 @@ struct FrameSamples {
   std::array<bool, kNumSegments> depth_error{};
   int swaps = 0;
   bool orientation_correct = false;
-  double yaw_err_deg = kNaN;
   double limit_excess_deg = kNaN;
   FrameMetrics row;
 };
@@ -177,8 +176,7 @@ FrameSamples MeasureFrame(const FrameTruth& t,
   // Orientation class and joint limits, from the estimate's own parameters.
   fs.orientation_correct = OrientationFromYaw(s->params.torso_yaw_deg()) == t.orientation;
   row.orientation_correct = fs.orientation_correct;
-  fs.yaw_err_deg = WrappedAbsDiffDeg(s->params.torso_yaw_deg(), t.params.torso_yaw_deg());
-  row.torso_yaw_err_deg = fs.yaw_err_deg;
+  row.torso_yaw_err_deg = WrappedAbsDiffDeg(s->params.torso_yaw_deg(), t.params.torso_yaw_deg());
   fs.limit_excess_deg = MaxJointLimitExcessDeg(ToSkeleton(s->params));
   row.joint_limit_excess_deg = fs.limit_excess_deg;
   return fs;
@@ -268,7 +266,7 @@ SubsetMetrics Aggregate(const std::vector<FrameSamples>& all,
     m.lr_swap_count += f.swaps;
     m.lr_limb_count += static_cast<int>(kLimbs.size());
     if (f.orientation_correct) ++m.orientation_correct;
-    if (std::isfinite(f.yaw_err_deg)) yaw.push_back(f.yaw_err_deg);
+    yaw.push_back(f.row.torso_yaw_err_deg);  // scored: finite parameters (AllFinite)
     if (f.limit_excess_deg > options.joint_limit_tolerance_deg) ++m.joint_limit_violations;
     // Acceleration at this frame needs its two neighbours, both scored.
     auto prev = index_of_frame.find(f.truth->frame - 1);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -33,6 +34,21 @@ void SwapPair(Segment upper, Segment lower, Pose2d* p) {
   }
 }
 
+// The farthest frames within `reach` of t on either side where the performer was seen (t itself
+// where none): the ends of the finite differences of the orientation cues, which skip frames
+// without a performer. `Frames` is any vector of records with a `status` (TrackedFrame,
+// SequenceObservation).
+template <typename Frames>
+std::pair<int, int> SeenReach(const Frames& frames, int t, int reach) {
+  const int n = static_cast<int>(frames.size());
+  int lo = t, hi = t;
+  for (int k = 1; k <= reach; ++k) {
+    if (t - k >= 0 && frames[t - k].status == FrameStatus::kOk) lo = t - k;
+    if (t + k < n && frames[t + k].status == FrameStatus::kOk) hi = t + k;
+  }
+  return {lo, hi};
+}
+
 // OrientationCues::approach of every frame: how fast the silhouette's foot line moves down the
 // image (standing heights per second), between the farthest performer frames within half of
 // `window_s` on either side. Through a perspective camera above the feet, a performer coming
@@ -47,7 +63,6 @@ std::vector<double> ApproachRates(const std::vector<SequenceObservation>& observ
                                   double percentile) {
   const int n = static_cast<int>(observations.size());
   const int half = std::max(1, static_cast<int>(std::lround(0.5 * window_s * fps)));
-  auto ok = [&](int u) { return u >= 0 && u < n && observations[u].status == FrameStatus::kOk; };
   std::vector<double> heights(n), bottoms(n);
   for (int t = 0; t < n; ++t) {
     const NormalizedSilhouette& s = observations[t].silhouette;
@@ -58,12 +73,8 @@ std::vector<double> ApproachRates(const std::vector<SequenceObservation>& observ
   const std::vector<double> foot = WindowedPercentile(observations, bottoms, half, percentile);
   std::vector<double> rate(n, 0.0);
   for (int t = 0; t < n; ++t) {
-    if (!ok(t) || !(height[t] > 0.0)) continue;
-    int lo = t, hi = t;
-    for (int k = 1; k <= half; ++k) {
-      if (ok(t - k)) lo = t - k;
-      if (ok(t + k)) hi = t + k;
-    }
+    if (observations[t].status != FrameStatus::kOk || !(height[t] > 0.0)) continue;
+    const auto [lo, hi] = SeenReach(observations, t, half);
     if (hi > lo) rate[t] = (foot[hi] - foot[lo]) / (hi - lo) * fps / height[t];
   }
   return rate;
@@ -92,13 +103,7 @@ OrientationCues CuesOf(const std::vector<TrackedFrame>& frames,
                                     occlusion.front_of_torso[Index(Segment::kRightLowerArm)]);
   const double height = p.height_px;
   // Travel: the pelvis's image-x velocity over up to 3 frames either side.
-  int a = t, b = t;
-  for (int k = 1; k <= 3; ++k) {
-    if (t - k >= 0 && frames[t - k].status == FrameStatus::kOk) a = t - k;
-    if (t + k < static_cast<int>(frames.size()) && frames[t + k].status == FrameStatus::kOk) {
-      b = t + k;
-    }
-  }
+  const auto [a, b] = SeenReach(frames, t, 3);
   if (b > a && height > 0.0) {
     const double dx = frames[b].pose.joints_px[Index(Joint::kPelvis)].x -
                       frames[a].pose.joints_px[Index(Joint::kPelvis)].x;
