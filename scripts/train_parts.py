@@ -46,6 +46,13 @@ JOINT_NAMES = ["head_top", "neck", "left_shoulder", "right_shoulder", "left_elbo
 # Left <-> right under a horizontal flip.
 PART_FLIP = [0, 1, 2, 5, 6, 3, 4, 9, 10, 7, 8]
 JOINT_FLIP = [0, 1, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 14]
+# The body orientation classes of core/orientation.h, in its enum's order, and their mirror
+# images under a horizontal flip (yaw -> -yaw: left <-> right).
+ORIENTATION_NAMES = ["left", "right", "backward-left", "backward-right", "forward-left",
+                     "forward-right"]
+ORIENTATION_FLIP = [1, 0, 3, 2, 5, 4]
+# Weight of the orientation head's cross-entropy against the part loss's.
+ORIENTATION_LOSS_WEIGHT = 0.5
 # Limb parts by kind, left and right label, for the side-blind IoU.
 MERGED = {"upper_arm": (3, 5), "lower_arm": (4, 6), "upper_leg": (7, 9), "lower_leg": (8, 10)}
 HEATMAP_SIGMA_CROP_PX = 3.0
@@ -57,7 +64,7 @@ PCK_FRACTIONS = (0.05, 0.10)
 
 
 def load_split(data_dir, index, split, use_silhouette):
-    images, labels, joints, vis, height = [], [], [], [], []
+    images, labels, joints, vis, height, orient = [], [], [], [], [], []
     for clip in index["clips"]:
         if clip["split"] != split or clip["crops"] == 0:
             continue
@@ -77,6 +84,8 @@ def load_split(data_dir, index, split, use_silhouette):
         joints.append(part("joints", "<f4"))
         vis.append(part("visibility", np.uint8))
         height.append(np.asarray(clip["height_px"], dtype=np.float32))
+        orient.append(np.asarray([ORIENTATION_NAMES.index(o) for o in clip["orientation"]],
+                                 dtype=np.int64))
     if not images:
         sys.exit(f"train_parts: {data_dir}: no crops in split '{split}'")
     return {
@@ -85,6 +94,7 @@ def load_split(data_dir, index, split, use_silhouette):
         "joints": np.concatenate(joints),
         "vis": np.concatenate(vis),
         "height": np.concatenate(height),
+        "orientation": np.concatenate(orient),
     }
 
 
@@ -104,6 +114,7 @@ def batch_tensors(data, idx, flip_mask=None):
     y = torch.from_numpy(data["labels"][idx]).long()
     j = torch.from_numpy(data["joints"][idx].copy())
     v = torch.from_numpy(data["vis"][idx]).long()
+    o = torch.from_numpy(data["orientation"][idx].copy())
     if flip_mask is not None and flip_mask.any():
         f = flip_mask
         size = x.shape[-1]
@@ -113,11 +124,23 @@ def batch_tensors(data, idx, flip_mask=None):
         jf[..., 0] = size - jf[..., 0]
         j[f] = jf
         v[f] = v[f][:, JOINT_FLIP]
-    return x, y, j, v
+        o[f] = torch.tensor(ORIENTATION_FLIP)[o[f]]
+    return x, y, j, v, o
 
 
 # ---------------------------------------------------------------------------------------------
 # Model
+
+
+# The orientation head: channels after its 1x1 reduction, on the deepest level's grid (a 128
+# crop at 1/16).
+ORIENT_REDUCE = 16
+ORIENT_GRID = 8
+
+
+def cbr1(cin, cout):
+    return nn.Sequential(nn.Conv2d(cin, cout, 1, bias=False), nn.BatchNorm2d(cout),
+                         nn.ReLU(inplace=True))
 
 
 def cbr(cin, cout, stride=1):
@@ -126,7 +149,10 @@ def cbr(cin, cout, stride=1):
 
 
 class PartNet(nn.Module):
-    """Encoder at 1/2, 1/4, 1/8, 1/16 of the crop; decoder back to 1/2 with concatenated skips."""
+    """Encoder at 1/2, 1/4, 1/8, 1/16 of the crop; decoder back to 1/2 with concatenated skips.
+    A second head reads the body's orientation class from the deepest level: a 1x1 convolution
+    to 16 channels keeps where each feature is (a face on one side of the head, the knees' bend),
+    which a global pooling would lose, then two fully connected layers."""
 
     def __init__(self, in_channels, widths):
         super().__init__()
@@ -140,6 +166,9 @@ class PartNet(nn.Module):
         self.dec2 = cbr(c3 + c2, c2)
         self.dec1 = cbr(c2 + c1, c1)
         self.head = nn.Conv2d(c1, len(PART_NAMES) + len(JOINT_NAMES), 1)
+        self.orient_reduce = cbr1(c4, ORIENT_REDUCE)
+        self.orient_fc = nn.Sequential(nn.Flatten(), nn.Linear(ORIENT_REDUCE * ORIENT_GRID ** 2, 64),
+                                       nn.ReLU(inplace=True), nn.Linear(64, len(ORIENTATION_NAMES)))
 
     def forward(self, x):
         x = x * (1.0 / 255.0) - 0.5  # the C++ side passes raw 0..255
@@ -154,22 +183,23 @@ class PartNet(nn.Module):
         d3 = self.dec3(torch.cat([up(e4), e3], 1))
         d2 = self.dec2(torch.cat([up(d3), e2], 1))
         d1 = self.dec1(torch.cat([up(d2), e1], 1))
-        return self.head(d1)
+        return self.head(d1), self.orient_fc(self.orient_reduce(e4))
 
 
 def split_output(out):
     return out[:, :len(PART_NAMES)], out[:, len(PART_NAMES):]
 
 
-def losses(model, x, y, j, v, class_weights):
-    out = model(x)
+def losses(model, x, y, j, v, o, class_weights):
+    out, orient = model(x)
     logits, heat = split_output(out)
     size = x.shape[-1]
     up = F.interpolate(logits, size=(size, size), mode="bilinear", align_corners=False)
     part_loss = F.cross_entropy(up, y, weight=class_weights)
     target = heatmap_targets(j, v, size, size // heat.shape[-1])
     heat_loss = ((heat - target) ** 2 * (1.0 + 20.0 * target)).mean() * 10.0
-    return part_loss, heat_loss, up, heat
+    orient_loss = F.cross_entropy(orient, o) * ORIENTATION_LOSS_WEIGHT
+    return part_loss, heat_loss, orient_loss, up, heat, orient
 
 
 # ---------------------------------------------------------------------------------------------
@@ -205,14 +235,21 @@ def evaluate(model, data, class_weights, batch=32):
     union = np.zeros(len(PART_NAMES))
     inter_m = {name: 0 for name in MERGED}
     union_m = {name: 0 for name in MERGED}
-    part_sum = heat_sum = 0.0
+    part_sum = heat_sum = orient_sum = 0.0
+    orient_right = 0
+    confusion = np.zeros((len(ORIENTATION_NAMES), len(ORIENTATION_NAMES)), dtype=np.int64)
     errors = {0: [], 1: []}  # joint error / height, by visibility
     for s in range(0, n, batch):
         idx = np.arange(s, min(n, s + batch))
-        x, y, j, v = batch_tensors(data, idx)
-        pl, hl, up, heat = losses(model, x, y, j, v, class_weights)
+        x, y, j, v, o = batch_tensors(data, idx)
+        pl, hl, ol, up, heat, orient = losses(model, x, y, j, v, o, class_weights)
         part_sum += pl.item() * len(idx)
         heat_sum += hl.item() * len(idx)
+        orient_sum += ol.item() * len(idx)
+        guess = orient.argmax(1)
+        orient_right += (guess == o).sum().item()
+        for t, g in zip(o.tolist(), guess.tolist()):
+            confusion[t, g] += 1
         pred = up.argmax(1)
         for k in range(len(PART_NAMES)):
             a, b = pred == k, y == k
@@ -230,7 +267,14 @@ def evaluate(model, data, class_weights, batch=32):
             errors[flag].append(err[v == flag].numpy())
     model.train()
     iou = inter / np.maximum(union, 1)
+    # Facing: the front (forward-*) against the back (backward-*) where the truth is either.
+    front, back = [4, 5], [2, 3]
+    fb_total = confusion[np.ix_(front + back, front + back)].sum()
+    fb_right = confusion[np.ix_(front, front)].sum() + confusion[np.ix_(back, back)].sum()
     result = {"val_part_loss": part_sum / n, "val_heat_loss": heat_sum / n,
+              "val_orientation_loss": orient_sum / n, "val_orientation_acc": orient_right / n,
+              "val_front_back_acc": float(fb_right / max(fb_total, 1)),
+              "orientation_confusion": confusion.tolist(),
               "val_miou": float(iou[1:].mean()), "iou": {PART_NAMES[k]: float(iou[k])
                                                          for k in range(len(PART_NAMES))}}
     # The same with left and right taken as one part: how much of the error is the side.
@@ -280,7 +324,8 @@ def export_onnx(model, channels, size, path):
     torch._C._jit_pass_onnx_deduplicate_initializers = lambda graph, params, training: params
     try:
         torch.onnx.export(model, torch.zeros(1, channels, size, size), path + ".tmp",
-                          opset_version=11, input_names=["crop"], output_names=["maps"],
+                          opset_version=11, input_names=["crop"],
+                          output_names=["maps", "orientation"],
                           do_constant_folding=True)
     finally:
         torch._C._jit_pass_onnx_deduplicate_initializers = dedup
@@ -309,7 +354,8 @@ def export(model, args, index, val, summary):
                   np.ascontiguousarray(crop[..., 3]))
         ref["silhouette"] = "parts_reference_silhouette.png"
     with torch.no_grad():
-        out = model(torch.from_numpy(crop).permute(2, 0, 1).float().unsqueeze(0))[0]
+        out, orient = model(torch.from_numpy(crop).permute(2, 0, 1).float().unsqueeze(0))
+        out = out[0]
     probs = torch.softmax(out[:len(PART_NAMES)], 0)
     maps = torch.cat([probs, out[len(PART_NAMES):]], 0).numpy()
     m = maps.shape[-1]
@@ -320,14 +366,17 @@ def export(model, args, index, val, summary):
         samples.append([c, yy, xx, float(maps[c, yy, xx])])
     ref["samples"] = samples
     ref["peaks"] = reference_peaks(out, size)
+    ref["orientation"] = [float(p) for p in torch.softmax(orient[0], 0)]
     description = {
         "format": "silmocap-part-evidence-model",
-        "version": 1,
+        "version": 2,
         "input": {"size_px": size, "channels": ["r", "g", "b", "silhouette"][:channels],
                   "crop_margin": index["crop"]["margin"], "values": "0..255, planar, 1 x C x S x S"},
         "output": {"map_size": m, "parts": PART_NAMES, "joints": JOINT_NAMES,
                    "layout": "1 x 26 x M x M: 11 part logits, then 15 joint heatmaps",
-                   "heatmap_sigma_crop_px": HEATMAP_SIGMA_CROP_PX},
+                   "heatmap_sigma_crop_px": HEATMAP_SIGMA_CROP_PX,
+                   "orientations": ORIENTATION_NAMES,
+                   "orientation_layout": "second output `orientation`, 1 x 6 logits"},
         "training": summary,
         "reference": ref,
     }
@@ -346,6 +395,9 @@ def model_md(args, index, summary, final):
         f"| {name} | {final[name + '_joints']} | {final[name + '_median_err_pct_height']:.2f}% | "
         f"{final[name + '_pck5']:.3f} | {final[name + '_pck10']:.3f} |"
         for name in ("visible", "occluded"))
+    orient_rows = "\n".join(
+        f"| {ORIENTATION_NAMES[t]} | " + " | ".join(str(c) for c in row) + " |"
+        for t, row in enumerate(final["orientation_confusion"]))
     return f"""# The part network (issue 21)
 
 {note}`parts.onnx` and `parts.json` (its description: the crop, the part and joint order, a reference
@@ -357,7 +409,9 @@ crop with PyTorch's output) are read by `solver/evidence/part_evidence.h`.
 - **Input:** the {crop['size_px']}x{crop['size_px']} crop around the solver's silhouette box (margin
   {crop['margin']} of its larger side), channels {channels}, values 0..255.
 - **Output:** on a {summary['map_size']}x{summary['map_size']} grid, 11 part logits (background and
-  the 10 segments) and 15 joint heatmaps (Gaussian bumps of sigma {HEATMAP_SIGMA_CROP_PX} crop px).
+  the 10 segments) and 15 joint heatmaps (Gaussian bumps of sigma {HEATMAP_SIGMA_CROP_PX} crop px);
+  a second output, 6 logits of the body's orientation class, from the 1/16 level (a 1x1
+  convolution to {ORIENT_REDUCE} channels, then fully connected layers of 64 and 6).
 
 ## Data
 
@@ -382,8 +436,9 @@ with the validation passes ({summary['load']} on this machine at the end). Seed 
 Curves: `training_log.csv` (train losses, smoothed, every {args.log_every} steps; validation every
 {args.val_every} steps).
 
-Final losses: train part {summary['train_part_loss']:.4f}, heatmap {summary['train_heat_loss']:.4f};
-validation part {final['val_part_loss']:.4f}, heatmap {final['val_heat_loss']:.4f}.
+Final losses: train part {summary['train_part_loss']:.4f}, heatmap {summary['train_heat_loss']:.4f},
+orientation {summary['train_orientation_loss']:.4f}; validation part {final['val_part_loss']:.4f},
+heatmap {final['val_heat_loss']:.4f}, orientation {final['val_orientation_loss']:.4f}.
 
 ## Validation (the held-back clips)
 
@@ -403,6 +458,15 @@ the fraction within 5% of it).
 |---|---:|---:|---:|---:|
 {joints}
 
+Orientation (the second head, core/orientation.h's six classes): {final['val_orientation_acc']:.3f} of
+the validation crops in the true class; the front told from the back on
+{final['val_front_back_acc']:.3f} of those whose truth is a forward or backward class. Confusion
+(rows the truth, columns the guess):
+
+| truth \\ guess | {' | '.join(ORIENTATION_NAMES)} |
+|---|{'---:|' * len(ORIENTATION_NAMES)}
+{orient_rows}
+
 ## Retraining
 
 Any machine with Debian 12 remakes it: `build/silmocap training-set` with the recipe above, then
@@ -414,6 +478,12 @@ may sum in another order, so a retrained model scores the same within noise but 
 
 # ---------------------------------------------------------------------------------------------
 # Training
+
+
+def val_columns(r):
+    return [f"{r['val_part_loss']:.5f}", f"{r['val_heat_loss']:.5f}", f"{r['val_miou']:.4f}",
+            f"{r['visible_pck5']:.4f}", f"{r['visible_median_err_pct_height']:.3f}",
+            f"{r['val_orientation_loss']:.5f}", f"{r['val_orientation_acc']:.4f}"]
 
 
 def machine_load():
@@ -481,12 +551,13 @@ def main():
     log = open(log_path + ".tmp", "w", newline="")
     writer = csv.writer(log)
     writer.writerow(["step", "epoch", "minutes", "lr", "train_part_loss", "train_heat_loss",
-                     "val_part_loss", "val_heat_loss", "val_miou", "val_visible_pck5",
-                     "val_visible_median_err_pct_height"])
+                     "train_orientation_loss", "val_part_loss", "val_heat_loss", "val_miou",
+                     "val_visible_pck5", "val_visible_median_err_pct_height",
+                     "val_orientation_loss", "val_orientation_acc"])
     start = time.time()
     order = rng.permutation(n)
     pos = 0
-    run_part = run_heat = 0.0
+    run_part = run_heat = run_orient = 0.0
     step = 0
     print(f"train_parts: {params} parameters, {total_steps} steps of {args.batch}", flush=True)
     while step < total_steps and (time.time() - start) < args.minutes * 60:
@@ -495,34 +566,33 @@ def main():
         idx = np.sort(order[pos:pos + args.batch])
         pos += args.batch
         flips = torch.from_numpy(rng.random(len(idx)) < 0.5)
-        x, y, j, v = batch_tensors(train, idx, flips)
-        pl, hl, _, _ = losses(model, x, y, j, v, class_weights)
+        x, y, j, v, o = batch_tensors(train, idx, flips)
+        pl, hl, ol, _, _, _ = losses(model, x, y, j, v, o, class_weights)
         opt.zero_grad()
-        (pl + hl).backward()
+        (pl + hl + ol).backward()
         opt.step()
         sched.step()
         step += 1
         run_part = 0.9 * run_part + 0.1 * pl.item() if step > 1 else pl.item()
         run_heat = 0.9 * run_heat + 0.1 * hl.item() if step > 1 else hl.item()
+        run_orient = 0.9 * run_orient + 0.1 * ol.item() if step > 1 else ol.item()
         minutes = (time.time() - start) / 60
         row = [step, f"{step / steps_per_epoch:.3f}", f"{minutes:.2f}", f"{sched.get_last_lr()[0]:.6f}",
-               f"{run_part:.5f}", f"{run_heat:.5f}", "", "", "", "", ""]
+               f"{run_part:.5f}", f"{run_heat:.5f}", f"{run_orient:.5f}", "", "", "", "", "", "", ""]
         if step % args.val_every == 0 or step == total_steps:
             r = evaluate(model, val, class_weights)
-            row[6:] = [f"{r['val_part_loss']:.5f}", f"{r['val_heat_loss']:.5f}", f"{r['val_miou']:.4f}",
-                       f"{r['visible_pck5']:.4f}", f"{r['visible_median_err_pct_height']:.3f}"]
-            print(f"step {step} ({minutes:.1f} min): train part {run_part:.4f} heat {run_heat:.4f}; "
-                  f"val part {r['val_part_loss']:.4f} mIoU {r['val_miou']:.3f} "
-                  f"PCK@5% {r['visible_pck5']:.3f}", flush=True)
-        if step % args.log_every == 0 or row[6]:
+            row[7:] = val_columns(r)
+            print(f"step {step} ({minutes:.1f} min): train part {run_part:.4f} heat {run_heat:.4f} "
+                  f"orientation {run_orient:.4f}; val part {r['val_part_loss']:.4f} "
+                  f"mIoU {r['val_miou']:.3f} PCK@5% {r['visible_pck5']:.3f} "
+                  f"orientation {r['val_orientation_acc']:.3f}", flush=True)
+        if step % args.log_every == 0 or row[7]:
             writer.writerow(row)
             log.flush()
     train_minutes = (time.time() - start) / 60
     final = evaluate(model, val, class_weights)
     writer.writerow([step, f"{step / steps_per_epoch:.3f}", f"{train_minutes:.2f}", "", f"{run_part:.5f}",
-                     f"{run_heat:.5f}", f"{final['val_part_loss']:.5f}", f"{final['val_heat_loss']:.5f}",
-                     f"{final['val_miou']:.4f}", f"{final['visible_pck5']:.4f}",
-                     f"{final['visible_median_err_pct_height']:.3f}"])
+                     f"{run_heat:.5f}", f"{run_orient:.5f}"] + val_columns(final))
     log.close()
     os.replace(log_path + ".tmp", log_path)
     summary = {
@@ -532,6 +602,7 @@ def main():
         "epochs_done": step / steps_per_epoch, "minutes": train_minutes, "threads": args.threads,
         "crops_per_s": step * args.batch / max(1e-9, train_minutes * 60), "load": machine_load(),
         "seed": args.seed, "train_part_loss": run_part, "train_heat_loss": run_heat,
+        "train_orientation_loss": run_orient,
         "train_crops": n, "validation_crops": len(val["images"]),
         "data_seed": index["seed"], "data_recipe": index["recipe_path"],
         "validation": final,

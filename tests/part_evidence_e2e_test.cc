@@ -4,6 +4,7 @@
 // renderer's part labels.
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/frame_records.h"
 #include "core/image_io.h"
 #include "solver/evidence/part_evidence.h"
 #include "solver/pipeline/solve_pipeline.h"
@@ -31,10 +33,15 @@ const std::string kModel = std::string(SILMOCAP_SOURCE_DIR) + "/data/models/part
 // committed model scores here (this test prints it; docs/decisions.md has the figure) less a
 // margin for noise between retrainings; an untrained network scores below 0.05. A better model
 // should raise it.
-constexpr double kMinMeanPartIou = 0.30;
+constexpr double kMinMeanPartIou = 0.60;
 // The same for the 4 limb kinds with left and right taken as one part (upper arm, forearm, thigh,
 // shin): the outline of the limbs, whatever their side; set the same way.
-constexpr double kMinMeanSideBlindLimbIou = 0.55;
+constexpr double kMinMeanSideBlindLimbIou = 0.65;
+// The fraction of the scored frames whose true orientation class the model's orientation head
+// puts first, and of those whose truth faces the camera or turns its back (the forward and
+// backward classes) on which it tells the front from the back; set the same way.
+constexpr double kMinOrientationAccuracy = 0.75;
+constexpr double kMinFrontBackAccuracy = 0.85;
 // A frame in this many is scored (the others feed the solver's background).
 constexpr int kScoreEvery = 8;
 
@@ -50,7 +57,16 @@ struct PartCounts {
   std::array<double, kNumPartLabels> intersection{};
   std::array<double, kNumPartLabels> union_{};
   int frames = 0;
+  // The orientation head (a model with one): frames with its first class right, and of the
+  // frames whose truth is a forward or backward class, those it puts on the right half.
+  int orientation_right = 0;
+  int front_back_frames = 0;
+  int front_back_right = 0;
 };
+
+bool IsFrontOrBack(BodyOrientation o) {
+  return o != BodyOrientation::kLeft && o != BodyOrientation::kRight;
+}
 
 // The label with the performer's left and right limbs taken as one (the left one's label).
 int SideBlind(int label) {
@@ -90,6 +106,8 @@ Status ScoreCondition(const Condition& c,
   o.threads = 2;
   o.seed = 17;
   SILMOCAP_RETURN_IF_ERROR(RenderSequence(o, dir).status());
+  SILMOCAP_ASSIGN_OR_RETURN(const std::vector<FrameTruth> truth_frames,
+                            ReadTruthFile(dir + "/truth.jsonl"));
   SILMOCAP_ASSIGN_OR_RETURN(PartEvidenceModel model, PartEvidenceModel::Load(kModel));
   SILMOCAP_ASSIGN_OR_RETURN(std::unique_ptr<FrameSource> source,
                             FrameSource::Open(dir + "/frames"));
@@ -117,6 +135,18 @@ Status ScoreCondition(const Condition& c,
               Count(SideBlind(a), SideBlind(b), side_blind);
             }
             ++counts->frames;
+            if (e->orientation && frame < static_cast<int>(truth_frames.size())) {
+              const std::array<double, kNumOrientations>& p = *e->orientation;
+              const BodyOrientation guess =
+                  static_cast<BodyOrientation>(std::max_element(p.begin(), p.end()) - p.begin());
+              const BodyOrientation true_class = truth_frames[frame].orientation;
+              counts->orientation_right += guess == true_class;
+              if (IsFrontOrBack(true_class)) {
+                ++counts->front_back_frames;
+                counts->front_back_right +=
+                    FacesCamera(guess) == FacesCamera(true_class) && IsFrontOrBack(guess);
+              }
+            }
           })
           .status());
   return status;
@@ -160,6 +190,16 @@ TEST(PartEvidenceEndToEnd, PartMapsMatchTheTruthOnTestSuiteClips) {
       "mean part IoU over %d frames: %.3f; limbs, side-blind: %.3f\n", counts.frames, mean, limbs);
   EXPECT_GE(mean, kMinMeanPartIou);
   EXPECT_GE(limbs, kMinMeanSideBlindLimbIou);
+  ASSERT_GT(counts.front_back_frames, 0);
+  const double orientation = static_cast<double>(counts.orientation_right) / counts.frames;
+  const double front_back = static_cast<double>(counts.front_back_right) / counts.front_back_frames;
+  std::printf("orientation head: %.3f of %d frames in class; front / back right on %.3f of %d\n",
+              orientation,
+              counts.frames,
+              front_back,
+              counts.front_back_frames);
+  EXPECT_GE(orientation, kMinOrientationAccuracy);
+  EXPECT_GE(front_back, kMinFrontBackAccuracy);
 }
 
 }  // namespace

@@ -8,6 +8,8 @@ silmocap_add_library(silmocap_solver_evidence
   DEPS silmocap_core
   PRIVATE_DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json
 )
+# The default model's path is relative to the repository root (PartEvidenceOptions::model).
+target_compile_definitions(silmocap_solver_evidence PRIVATE SILMOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 silmocap_add_test(silmocap_solver_evidence_test
   SRCS part_crop_test.cc part_evidence_test.cc
   DEPS silmocap_solver_evidence

@@ -25,11 +25,26 @@ struct ModelDescription {
   double crop_margin = 0.0;
   bool uses_silhouette = false;
   int map_size = 0;
+  // The second output, the body's orientation class (description version 2's
+  // output.orientations); version 1 models have none.
+  bool has_orientation = false;
 };
+
+// The output layers' names (scripts/train_parts' export).
+constexpr const char* kMapsOutput = "maps";
+constexpr const char* kOrientationOutput = "orientation";
 
 std::vector<std::string> ExpectedPartNames() {
   std::vector<std::string> names = {"background"};
   for (int s = 0; s < kNumSegments; ++s) names.emplace_back(SegmentName(SegmentAt(s)));
+  return names;
+}
+
+std::vector<std::string> ExpectedOrientationNames() {
+  std::vector<std::string> names;
+  for (int o = 0; o < kNumOrientations; ++o) {
+    names.emplace_back(OrientationName(static_cast<BodyOrientation>(o)));
+  }
   return names;
 }
 
@@ -66,6 +81,15 @@ StatusOr<ModelDescription> ParseDescription(const std::string& text, const std::
     if (out.at("joints").get<std::vector<std::string>>() != ExpectedJointNames()) {
       return DataLoss("{}: output.joints: expected the 15 joints of the body model in order",
                       where);
+    }
+    if (out.contains("orientations")) {
+      if (out.at("orientations").get<std::vector<std::string>>() != ExpectedOrientationNames()) {
+        return DataLoss(
+            "{}: output.orientations: expected the 6 orientation classes of core/orientation.h "
+            "in order",
+            where);
+      }
+      d.has_orientation = true;
     }
     if (d.input_size_px < 8 || d.input_size_px > 1024 || d.map_size < 1 ||
         d.input_size_px % d.map_size != 0) {
@@ -137,6 +161,16 @@ struct PartEvidenceModel::Impl {
   cv::Mat blob;  // 1 x C x S x S float, reused between frames
 };
 
+std::string ResolvePartModelPath(const std::string& model_path) {
+  std::error_code ec;
+  if (model_path.empty() || std::filesystem::path(model_path).is_absolute() ||
+      std::filesystem::exists(model_path, ec)) {
+    return model_path;
+  }
+  const std::filesystem::path alt = std::filesystem::path(SILMOCAP_SOURCE_DIR) / model_path;
+  return std::filesystem::exists(alt, ec) ? alt.string() : model_path;
+}
+
 std::string PartEvidenceDescriptionPath(const std::string& model_path) {
   return std::filesystem::path(model_path).replace_extension(".json").string();
 }
@@ -150,12 +184,14 @@ const std::string& PartEvidenceModel::path() const { return impl_->path; }
 int PartEvidenceModel::input_size_px() const { return impl_->description.input_size_px; }
 double PartEvidenceModel::crop_margin() const { return impl_->description.crop_margin; }
 bool PartEvidenceModel::uses_silhouette() const { return impl_->description.uses_silhouette; }
+bool PartEvidenceModel::has_orientation() const { return impl_->description.has_orientation; }
 int PartEvidenceModel::map_size() const { return impl_->description.map_size; }
 
-StatusOr<PartEvidenceModel> PartEvidenceModel::Load(const std::string& model_path) {
-  if (model_path.empty() || model_path == "none") {
-    return InvalidArgument("part evidence model '{}': no model to load", model_path);
+StatusOr<PartEvidenceModel> PartEvidenceModel::Load(const std::string& given_path) {
+  if (given_path.empty() || given_path == "none") {
+    return InvalidArgument("part evidence model '{}': no model to load", given_path);
   }
+  const std::string model_path = ResolvePartModelPath(given_path);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(model_path, ec)) {
     return NotFound("part evidence model {}: no such file", model_path);
@@ -240,10 +276,17 @@ StatusOr<PartEvidence> PartEvidenceModel::RunOnCrop(const PartCrop& crop,
   for (int i = 0; i < plane; ++i) {
     for (int c = 0; c < channels; ++c) blob[c * plane + i] = pixels[i * channels + c];
   }
-  cv::Mat out;
+  cv::Mat out, orientation;
   try {
     impl_->net.setInput(impl_->blob);
-    out = impl_->net.forward();
+    if (d.has_orientation) {
+      std::vector<cv::Mat> outs;
+      impl_->net.forward(outs, std::vector<cv::String>{kMapsOutput, kOrientationOutput});
+      out = outs[0];
+      orientation = outs[1];
+    } else {
+      out = impl_->net.forward();
+    }
   } catch (const cv::Exception& e) {
     return DataLoss("part evidence model {}: the network failed on a {}x{}x{} crop: {}",
                     impl_->path,
@@ -269,6 +312,22 @@ StatusOr<PartEvidence> PartEvidenceModel::RunOnCrop(const PartCrop& crop,
   PartEvidence e;
   e.crop = crop;
   e.map_size = m;
+  if (d.has_orientation) {
+    if (orientation.total() != kNumOrientations || orientation.type() != CV_32F) {
+      return DataLoss("part evidence model {}: output `{}` has {} values, expected {}",
+                      impl_->path,
+                      kOrientationOutput,
+                      orientation.total(),
+                      kNumOrientations);
+    }
+    const auto* o = orientation.ptr<float>();
+    const float top = *std::max_element(o, o + kNumOrientations);
+    std::array<double, kNumOrientations> p{};
+    double sum = 0.0;
+    for (int k = 0; k < kNumOrientations; ++k) sum += p[k] = std::exp(o[k] - top);
+    for (double& v : p) v /= sum;
+    e.orientation = p;
+  }
   const int cells = m * m;
   const auto* logits = out.ptr<float>();
   e.part_probabilities.resize(static_cast<size_t>(kNumPartLabels) * cells);

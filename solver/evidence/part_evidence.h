@@ -7,11 +7,13 @@
 // (`<stem>.json`: the crop it was trained on, its part and joint order; written by
 // scripts/train_parts). Its output is 11 part logits (background, then the 10 segments of
 // core/body_model.h) and 15 joint heatmaps (core/body_model.h Joint order) on a grid of
-// `map_size` x `map_size` cells over the crop.
+// `map_size` x `map_size` cells over the crop. A model may have a second output, 6 logits of the
+// body's orientation class (core/orientation.h), which tell the front from the back.
 #pragma once
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,7 @@
 
 #include "core/body_model.h"
 #include "core/image.h"
+#include "core/orientation.h"
 #include "core/status.h"
 #include "solver/evidence/part_crop.h"
 
@@ -31,9 +34,12 @@ class OptionTable;
 inline constexpr int kNumPartLabels = kNumSegments + 1;
 
 struct PartEvidenceOptions {
-  // The ONNX model (its description `<stem>.json` beside it), or "none": no part evidence.
-  // data/models/parts/parts.onnx is the committed one (data/models/parts/MODEL.md).
-  std::string model = "none";
+  // The ONNX model (its description `<stem>.json` beside it), or "none": no part evidence. A
+  // relative path that does not exist from the working directory is read from the repository
+  // root (as configs' data/ paths). The default is the committed model
+  // (data/models/parts/MODEL.md): on since it improved the test suite (docs/decisions.md,
+  // 2026-12-24); the paper's preset does not use it.
+  std::string model = "data/models/parts/parts.onnx";
   bool enabled() const { return model != "none"; }
   // Checks every field against PartEvidenceOptionsTable().
   Status Validate() const;
@@ -58,6 +64,9 @@ struct PartEvidence {
   // kNumJoints x map_size x map_size: the heatmaps (a Gaussian bump of height ~1 at a joint).
   std::vector<float> joint_heatmaps;
   std::array<JointPeak, kNumJoints> peaks{};
+  // The probability of each body orientation class (core/orientation.h's order), from the
+  // model's second head; empty for a model without one (PartEvidenceModel::has_orientation).
+  std::optional<std::array<double, kNumOrientations>> orientation;
 
   // The probability that image point `image_xy` shows `label` (0..10), bilinear between cell
   // centres; outside the crop the background has probability 1.
@@ -75,7 +84,8 @@ class PartEvidenceModel {
   // crop must give 1 x (11 + 15) x map_size x map_size. Errors name the file: missing model or
   // description, a file OpenCV cannot read, a description whose parts, joints or input channels
   // differ from this program's, an output of another shape. `model_path` "none" is an error
-  // (there is nothing to load; callers check PartEvidenceOptions::enabled()).
+  // (there is nothing to load; callers check PartEvidenceOptions::enabled()). A relative path
+  // missing from the working directory is read from the repository root (ResolvePartModelPath).
   static StatusOr<PartEvidenceModel> Load(const std::string& model_path);
 
   PartEvidenceModel(PartEvidenceModel&&) noexcept;
@@ -86,6 +96,7 @@ class PartEvidenceModel {
   int input_size_px() const;     // the crop's side in crop pixels
   double crop_margin() const;    // CropAroundBox's margin the model was trained with
   bool uses_silhouette() const;  // input RGB + the solver's silhouette (else RGB only)
+  bool has_orientation() const;  // a second output: the orientation class (PartEvidence)
   int map_size() const;
 
   // The evidence of one frame: the crop around the solver's silhouette `box`, then the network.
@@ -104,6 +115,10 @@ class PartEvidenceModel {
   explicit PartEvidenceModel(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// `model_path` as given when it exists, or relative to the repository root when it is relative and
+// does not (the path Load reads).
+std::string ResolvePartModelPath(const std::string& model_path);
 
 // The description file of a model: "<dir>/<stem>.json" for "<dir>/<stem>.onnx".
 std::string PartEvidenceDescriptionPath(const std::string& model_path);

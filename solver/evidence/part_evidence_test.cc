@@ -156,6 +156,35 @@ TEST(PartEvidenceModel, PeaksMatchPyTorchsOnTheReferenceCrop) {
   }
 }
 
+TEST(PartEvidenceModel, OrientationMatchesPyTorchsOnTheReferenceCrop) {
+  const nlohmann::json d = Description();
+  PartCrop crop;
+  const std::vector<uint8_t> pixels = ReferenceCrop(d, &crop);
+  PartEvidenceModel model = PartEvidenceModel::Load(kModel).value();
+  ASSERT_TRUE(model.has_orientation()) << "the committed model has the orientation head";
+  const PartEvidence e = model.RunOnCrop(crop, pixels).value();
+  ASSERT_TRUE(e.orientation.has_value());
+  const nlohmann::json& expected = d.at("reference").at("orientation");
+  ASSERT_EQ(expected.size(), static_cast<size_t>(kNumOrientations));
+  double sum = 0.0;
+  for (int k = 0; k < kNumOrientations; ++k) {
+    EXPECT_NEAR((*e.orientation)[k], expected[k].get<double>(), 1e-4)
+        << OrientationName(static_cast<BodyOrientation>(k));
+    sum += (*e.orientation)[k];
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+}
+
+TEST(PartEvidenceModel, ADescriptionWithOtherOrientationsIsAnErrorNamingIt) {
+  nlohmann::json d = Description();
+  std::swap(d["output"]["orientations"][0], d["output"]["orientations"][1]);
+  const fs::path model = ModelCopy("wrong_orientations", d.dump());
+  const StatusOr<PartEvidenceModel> loaded = PartEvidenceModel::Load(model.string());
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.status().message().find("parts.json: output.orientations"), std::string::npos)
+      << loaded.status().message();
+}
+
 TEST(PartEvidenceModel, TheSameFrameGivesTheSameBytes) {
   const nlohmann::json d = Description();
   PartCrop crop;
@@ -212,8 +241,25 @@ TEST(PartEvidence, MapsAreInImageCoordinatesThroughTheCrop) {
   EXPECT_EQ(labels.at(150, 65), 0);
 }
 
+TEST(PartEvidenceModel, TheDefaultModelIsFoundFromAnyWorkingDirectory) {
+  // The default names the committed model relative to the repository root; from elsewhere it is
+  // read from there, and a path that exists as given is taken as given.
+  const PartEvidenceOptions o;
+  const fs::path here = fs::current_path();
+  fs::current_path(fs::temp_directory_path());
+  const std::string resolved = ResolvePartModelPath(o.model);
+  const StatusOr<PartEvidenceModel> loaded = PartEvidenceModel::Load(o.model);
+  fs::current_path(here);
+  EXPECT_EQ(fs::weakly_canonical(resolved), fs::weakly_canonical(kModel));
+  EXPECT_TRUE(loaded.ok()) << loaded.status().message();
+  EXPECT_EQ(ResolvePartModelPath(kModel), kModel);
+  EXPECT_EQ(ResolvePartModelPath("no/such/model.onnx"), "no/such/model.onnx");
+}
+
 TEST(PartEvidenceOptions, TheKeyIsSolverSequencePartEvidence) {
   PartEvidenceOptions o;
+  EXPECT_TRUE(o.enabled()) << "on by default: the committed model";
+  EXPECT_TRUE(PartEvidenceOptionsTable().Set(&o, "solver.sequence.part_evidence", "none").ok());
   EXPECT_FALSE(o.enabled());
   EXPECT_TRUE(PartEvidenceOptionsTable().Set(&o, "solver.sequence.part_evidence", kModel).ok());
   EXPECT_TRUE(o.enabled());
