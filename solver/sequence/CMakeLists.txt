@@ -16,6 +16,7 @@ silmocap_add_library(silmocap_sequence
     edge_support.cc
     occlusion_evidence.cc
     orientation_inference.cc
+    part_sides.cc
     pose_prior.cc
     sequence_options.cc
     sequence_solver.cc
@@ -35,6 +36,7 @@ silmocap_add_test(silmocap_sequence_test
     cue_pairing_test.cc
     depth_signs_test.cc
     orientation_inference_test.cc
+    part_sides_test.cc
     pose_prior_test.cc
     sequence_solver_test.cc
     track2d_test.cc

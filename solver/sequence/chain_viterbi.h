@@ -62,9 +62,10 @@ struct ChainViterbiOptions {
   // The part network's map along each candidate limb: minus this weight times the mean, over
   // points along both segments' axes, of the probability that the point shows that segment
   // (either side's: the network's sides are as unsure as a detector's on this faceless body), in
-  // units of S, >= 0. 0.05: a limb lying fully on its part beats one lying fully off it by 5%
-  // of S, more than the silhouette's differences over the torso, where it is blind.
-  double part_map_weight = 0.05;
+  // units of S, >= 0. 0.15: a limb lying fully on its part beats one lying fully off it by 15%
+  // of S, more than the silhouette's differences over the torso, where it is blind; chosen on the
+  // dev suite between 0.05 and 0.15 (docs/decisions.md, 2026-12-24).
+  double part_map_weight = 0.15;
   // The robust scale of the cue distances, a fraction of the standing height, (0, 1]: 0.05 is
   // about half a forearm, a detector's typical error on an unseen body.
   double cue_scale_height = 0.05;

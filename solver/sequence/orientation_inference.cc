@@ -11,6 +11,9 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The least probability the orientation head's cost reads: one frame's confident mistake costs
+// at most -log of it.
+constexpr double kMinClassProbability = 0.02;
 // How much more a torso measured wider than predicted is allowed than one measured narrower.
 constexpr double kWiderFactor = 3.0;
 
@@ -73,6 +76,15 @@ double FrameCost(const OrientationCues& c,
   cost -= o.occlusion_weight * c.legs_a_nearer * legs_a;
   cost -= o.occlusion_weight * (c.arm_a_front_of_torso * arms_a - c.arm_b_front_of_torso * arms_a);
   cost -= o.occlusion_weight * c.arms_a_nearer * arms_a;
+  // The part network: its sides along the tracked limbs, and its own roots' order (issue 21).
+  cost -= o.part_side_weight * c.arms_a_left_parts * (s.arms_a_left ? 1.0 : -1.0);
+  cost -= o.part_side_weight * c.legs_a_left_parts * (s.legs_a_left ? 1.0 : -1.0);
+  cost -= o.part_facing_weight * c.parts_facing * cs;
+  if (c.parts_orientation && o.part_orientation_weight > 0.0) {
+    const int k = static_cast<int>(OrientationFromYaw(BinYaw(s.yaw_bin, bins)));
+    cost -= o.part_orientation_weight *
+            std::log(std::max((*c.parts_orientation)[k], kMinClassProbability));
+  }
   return cost;
 }
 

@@ -63,6 +63,18 @@ struct OrientationInferenceOptions {
   double attachment_weight = 2.0;
   // Weight of the occlusion order the image shows, >= 0.
   double occlusion_weight = 3.0;
+  // Weight of the part network's sides along the tracked limbs (solver/sequence/part_sides.h;
+  // only with solver.sequence.part_evidence), >= 0: like the occlusion order, a per-frame word on
+  // which tracked limb is the left one, which the side switch cost then carries over the clip.
+  // 4: chosen on the dev suite between 2 and 4 (docs/decisions.md, 2026-12-24).
+  double part_side_weight = 4.0;
+  // Weight of the part network's facing (its own left shoulder and hip against its right ones),
+  // >= 0: the attachment cue with the network's sides, so as strong as attachment_weight.
+  double part_facing_weight = 2.0;
+  // Weight of the part network's orientation head (minus the log of the probability it gives
+  // the state's class), >= 0: a learned reading of the whole crop, the face and the knees' bend
+  // among it, which no hand-made cue here has. 3: chosen on the dev suite between 1 and 3.
+  double part_orientation_weight = 3.0;
   // Cost per degree of yaw change between frames, >= 0: a body turns smoothly.
   double turn_cost_per_deg = 0.05;
   // Cost of exchanging a pair's sides between frames, >= 0.
@@ -96,6 +108,14 @@ struct OrientationCues {
   double legs_a_nearer = 0.0;
   double arm_a_front_of_torso = 0.0;
   double arm_b_front_of_torso = 0.0;
+  // The part network's evidence, in [-1, 1] (0 = none; solver/sequence/part_sides.h): that A's
+  // arm (leg) is the performer's left, and cos(yaw) from its own left and right roots.
+  double arms_a_left_parts = 0.0;
+  double legs_a_left_parts = 0.0;
+  double parts_facing = 0.0;
+  // The network's probability of each orientation class (core/orientation.h's order); empty
+  // without a model or one without the orientation head.
+  std::optional<std::array<double, kNumOrientations>> parts_orientation;
 };
 
 // What the user stated about a frame: `orientation` on the frame itself (a hard constraint

@@ -1,5 +1,6 @@
 #include "solver/sequence/orientation_inference.h"
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -107,6 +108,73 @@ TEST(InferOrientation, AStatementIsHeldSoftlyUntilRestated) {
   const std::vector<OrientationEstimate> strong =
       Infer(std::vector<OrientationCues>(kFrames, Frontal(0.3)), constraints);
   EXPECT_TRUE(FacesCamera(strong.back().orientation)) << strong.back().yaw_deg;
+}
+
+TEST(InferOrientation, ThePartNetworksFacingTellsTheFrontFromTheBack) {
+  // A frontal torso, no motion: the width cannot tell the front from the back. The network's
+  // own roots can (its left shoulder on image right: cos yaw > 0), and their mirror the other.
+  OrientationCues front = Frontal(0.0);
+  front.parts_facing = 0.8;
+  for (const OrientationEstimate& e : Infer(std::vector<OrientationCues>(kFrames, front))) {
+    EXPECT_LT(std::abs(e.yaw_deg), 30.0) << e.yaw_deg;
+  }
+  OrientationCues back = Frontal(0.0);
+  back.parts_facing = -0.8;
+  for (const OrientationEstimate& e : Infer(std::vector<OrientationCues>(kFrames, back))) {
+    EXPECT_GT(std::abs(e.yaw_deg), 150.0) << e.yaw_deg;
+  }
+  // A weight of 0 silences it: the estimate is the one without the cue.
+  OrientationInferenceOptions off;
+  off.part_facing_weight = 0.0;
+  const std::vector<OrientationEstimate> none =
+      Infer(std::vector<OrientationCues>(kFrames, Frontal(0.0)));
+  const std::vector<OrientationEstimate> silenced =
+      Infer(std::vector<OrientationCues>(kFrames, back), {}, off);
+  for (int t = 0; t < kFrames; ++t) EXPECT_EQ(silenced[t].yaw_deg, none[t].yaw_deg);
+}
+
+TEST(InferOrientation, ThePartNetworksOrientationHeadPicksTheClass) {
+  // A frontal torso, no motion; the head says backward-right on every frame: the estimate is
+  // in that class. A weight of 0 silences it.
+  OrientationCues c = Frontal(0.0);
+  std::array<double, kNumOrientations> p{};
+  p.fill(0.04);
+  p[static_cast<int>(BodyOrientation::kBackwardRight)] = 0.8;
+  c.parts_orientation = p;
+  for (const OrientationEstimate& e : Infer(std::vector<OrientationCues>(kFrames, c))) {
+    EXPECT_EQ(e.orientation, BodyOrientation::kBackwardRight) << e.yaw_deg;
+  }
+  p.fill(0.04);
+  p[static_cast<int>(BodyOrientation::kForwardLeft)] = 0.8;
+  c.parts_orientation = p;
+  for (const OrientationEstimate& e : Infer(std::vector<OrientationCues>(kFrames, c))) {
+    EXPECT_EQ(e.orientation, BodyOrientation::kForwardLeft) << e.yaw_deg;
+  }
+  OrientationInferenceOptions off;
+  off.part_orientation_weight = 0.0;
+  const std::vector<OrientationEstimate> none =
+      Infer(std::vector<OrientationCues>(kFrames, Frontal(0.0)));
+  const std::vector<OrientationEstimate> silenced =
+      Infer(std::vector<OrientationCues>(kFrames, c), {}, off);
+  for (int t = 0; t < kFrames; ++t) EXPECT_EQ(silenced[t].yaw_deg, none[t].yaw_deg);
+}
+
+TEST(InferOrientation, ThePartNetworksSidesPickTheTrackedLeftLimbs) {
+  // Facing the camera (approach), the network saying the tracked "left" arm and leg are the
+  // performer's right: both pairs are taken swapped; and as the tracker has them when it agrees.
+  OrientationCues c = Frontal(0.15);
+  c.arms_a_left_parts = -0.6;
+  c.legs_a_left_parts = -0.6;
+  for (const OrientationEstimate& e : Infer(std::vector<OrientationCues>(kFrames, c))) {
+    EXPECT_FALSE(e.arms_a_is_left);
+    EXPECT_FALSE(e.legs_a_is_left);
+  }
+  c.arms_a_left_parts = 0.6;
+  c.legs_a_left_parts = 0.6;
+  for (const OrientationEstimate& e : Infer(std::vector<OrientationCues>(kFrames, c))) {
+    EXPECT_TRUE(e.arms_a_is_left);
+    EXPECT_TRUE(e.legs_a_is_left);
+  }
 }
 
 TEST(OrientationInferenceOptions, ApproachRateMustBeAboveTheMinimumRate) {

@@ -98,6 +98,18 @@ const OptionTable<OrientationInferenceOptions>& OrientationInferenceOptionsTable
               &O::occlusion_weight,
               InRange(0, 100),
               "weight of the occlusion order the image shows");
+    t->Double("part_side_weight",
+              &O::part_side_weight,
+              InRange(0, 100),
+              "weight of the part network's sides along the tracked limbs");
+    t->Double("part_facing_weight",
+              &O::part_facing_weight,
+              InRange(0, 100),
+              "weight of the part network's own left and right roots (facing)");
+    t->Double("part_orientation_weight",
+              &O::part_orientation_weight,
+              InRange(0, 100),
+              "weight of the part network's orientation head");
     t->Double("turn_cost_per_deg",
               &O::turn_cost_per_deg,
               InRange(0, 100),

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/pose.h"
+#include "solver/sequence/part_sides.h"
 #include "solver/sequence/pose_prior.h"
 #include "solver/sequence/torso_width.h"
 
@@ -119,6 +120,13 @@ OrientationCues CuesOf(const std::vector<TrackedFrame>& frames,
   };
   c.arms_attachment = attachment(Joint::kLeftShoulder, body.shoulder_offset_m);
   c.legs_attachment = attachment(Joint::kLeftHip, body.hip_offset_m);
+  if (observation.parts != nullptr) {
+    const PartSideEvidence sides = MeasurePartSides(*observation.parts, p, body);
+    c.arms_a_left_parts = sides.arms_a_left;
+    c.legs_a_left_parts = sides.legs_a_left;
+    c.parts_facing = sides.facing;
+    c.parts_orientation = observation.parts->orientation;
+  }
   return c;
 }
 
