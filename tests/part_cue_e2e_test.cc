@@ -96,14 +96,10 @@ StatusOr<std::vector<SolvedFrame>> Solve(const std::string& model, const std::st
 // estimate's forearm of the same side, as the benchmark scores it) is less than half of what it
 // is without.
 //
-// DISABLED: the committed model (data/models/parts/, 0.2M parameters) does not reach it. At the
-// defaults (2026-12-23, 35 frame-forearms) the same-side median error goes 127 -> 135 deg and the
-// side-blind one (the nearer of the two estimated forearms) 123 -> 86 deg: the peaks are
-// side-blind-accurate (wrists ~3-5 px, elbows ~6 px on this clip) but their left and right heatmaps
-// often peak on the same physical joint, and the solver's own sides are wrong on this frontal clip.
-// Enable it when the lead's retrained model is in data/models/parts/ (docs/decisions.md has the
-// figures).
-TEST(PartCueEndToEnd, DISABLED_ForearmAcrossTheChestIsFoundWithThePartNetwork) {
+// With the model of 2026-12-24 (data/models/parts/MODEL.md) and its use in the orientation
+// pass, the same-side median error goes 127 -> 41 deg over 35 frame-forearms; the trial model of
+// 2026-12-23 went 127 -> 135 (docs/decisions.md).
+TEST(PartCueEndToEnd, ForearmAcrossTheChestIsFoundWithThePartNetwork) {
   fs::remove_all(kTmp);
   RenderOptions r;
   r.motion.path = std::string(SILMOCAP_SOURCE_DIR) + "/data/mocap/corpus/60_02_scaled.bvh";
