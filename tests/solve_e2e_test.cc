@@ -425,8 +425,12 @@ TEST_F(SolveEndToEnd, CliUsesKeypointsAsACueWhoseSidesTheSolverDecides) {
     ASSERT_TRUE(json.ok());
     const nlohmann::json j = nlohmann::json::parse(*json);
     ASSERT_TRUE(j.contains("joint_cues")) << *json;
-    ASSERT_EQ(j["joint_cues"].size(), 1u);
-    cues[name] = j["joint_cues"][0];
+    // The keypoints' entry, beside the part network's (on by default: its peaks are a cue too).
+    ASSERT_EQ(j["joint_cues"].size(), 2u) << *json;
+    for (const nlohmann::json& c : j["joint_cues"]) {
+      if (c["source"] == "keypoints") cues[name] = c;
+    }
+    ASSERT_TRUE(cues.count(name)) << *json;
     StatusOr<std::string> p = ReadFileToString((out / "poses.jsonl").string());
     ASSERT_TRUE(p.ok());
     poses[name] = *p;
