@@ -17,19 +17,10 @@ constexpr double kLeft = 80, kRight = 16, kTop = 40, kBottom = 44;
 std::string Num(double v) { return fmt::format("{:.1f}", v); }
 
 std::string LegendSvg(const BarChart& chart) {
-  std::string svg;
-  double x = kLeft;
-  for (const BarSeries& s : chart.series) {
-    svg += fmt::format(
-        "<rect x=\"{}\" y=\"20\" width=\"12\" height=\"10\" fill=\"{}\"/>"
-        "<text x=\"{}\" y=\"30\" class=\"legend\">{}</text>\n",
-        Num(x),
-        HtmlEscape(s.colour),
-        Num(x + 16),
-        HtmlEscape(s.name));
-    x += 6.5 * static_cast<double>(s.name.size()) + 30.0;
-  }
-  return svg;
+  // A bar's swatch is a 10 px block.
+  std::vector<LegendEntry> entries;
+  for (const BarSeries& s : chart.series) entries.push_back({s.name, s.colour});
+  return LegendRowSvg(entries, kLeft, 20, 10);
 }
 
 double MaxValue(const BarChart& chart) {

@@ -91,21 +91,36 @@ struct Layout {
 };
 
 std::string LegendSvg(const LineChart& chart) {
-  // A line of its own under the title, from the left.
+  // A line of its own under the title, from the left; a line's swatch is a 4 px stroke.
+  std::vector<LegendEntry> entries;
+  for (const ChartSeries& s : chart.series) entries.push_back({s.name, s.colour});
+  return LegendRowSvg(entries, kLeft, 24, 4);
+}
+
+}  // namespace
+
+std::string LegendRowSvg(const std::vector<LegendEntry>& entries,
+                         double left_px,
+                         double swatch_y_px,
+                         double swatch_height_px) {
   std::string svg;
-  double x = kLeft;
-  for (const ChartSeries& s : chart.series) {
+  double x = left_px;
+  for (const LegendEntry& e : entries) {
     svg += fmt::format(
-        "<rect x=\"{}\" y=\"24\" width=\"12\" height=\"4\" fill=\"{}\"/>"
+        "<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"{}\" fill=\"{}\"/>"
         "<text x=\"{}\" y=\"30\" class=\"legend\">{}</text>\n",
         Num(x),
-        HtmlEscape(s.colour),
+        swatch_y_px,
+        swatch_height_px,
+        HtmlEscape(e.colour),
         Num(x + 16),
-        HtmlEscape(s.name));
-    x += 6.5 * static_cast<double>(s.name.size()) + 30.0;
+        HtmlEscape(e.name));
+    x += 6.5 * static_cast<double>(e.name.size()) + 30.0;
   }
   return svg;
 }
+
+namespace {
 
 // Grid, tick labels, the plot's frame, the vertical lines and the axis titles.
 std::string AxesSvg(const LineChart& chart,

@@ -53,6 +53,21 @@ struct LineChart {
 // The chart as an <svg> element (no XML prologue, for inlining in HTML). Text is escaped.
 std::string LineChartSvg(const LineChart& chart);
 
+// One entry of a chart's legend.
+struct LegendEntry {
+  std::string name;
+  std::string colour;
+};
+
+// A legend row from x = `left_px` with its text's baseline at y = 30: per entry a swatch
+// `swatch_height_px` tall from y = `swatch_y_px` (a line's stroke, a bar's block) and the name
+// beside it. Text is escaped. Shared by the line and the bar charts, which differ only in the
+// swatch.
+std::string LegendRowSvg(const std::vector<LegendEntry>& entries,
+                         double left_px,
+                         double swatch_y_px,
+                         double swatch_height_px);
+
 // Tick positions for [lo, hi]: about `count` round values (1, 2 or 5 times a power of ten).
 std::vector<double> NiceTicks(double lo, double hi, int count);
 
