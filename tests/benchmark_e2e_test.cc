@@ -60,16 +60,16 @@ TEST(Benchmark, RunsEveryConditionAggregatesAndResumes) {
   StatusOr<BenchmarkSuite> suite = LoadSuiteFile(suite_path.string());
   ASSERT_TRUE(suite.ok()) << suite.status().message();
   BenchmarkOptions options;
-  options.out_dir = (dir / "out").string();
-  options.cache_dir = Cache();
-  options.show_progress = false;
-  options.silmocap_binary = Binary();
+  options.sweep.out_dir = (dir / "out").string();
+  options.sweep.cache_dir = Cache();
+  options.sweep.show_progress = false;
+  options.sweep.silmocap_binary = Binary();
   StatusOr<BenchmarkRunResult> first = RunBenchmark(*suite, options);
   ASSERT_TRUE(first.ok()) << first.status().message();
   EXPECT_EQ(first->conditions, 2);
   EXPECT_EQ(first->ran, 2);
 
-  const Json b = ReadJson(fs::path(options.out_dir) / "benchmark.json");
+  const Json b = ReadJson(fs::path(options.sweep.out_dir) / "benchmark.json");
   ASSERT_EQ(b["conditions"].size(), 2u);
   // Each condition carries its run's own summary; the mean over conditions is the mean of the
   // values in the run folders.
@@ -77,12 +77,12 @@ TEST(Benchmark, RunsEveryConditionAggregatesAndResumes) {
   for (const Json& c : b["conditions"]) {
     ASSERT_TRUE(c["finished"].get<bool>());
     const Json run =
-        ReadJson(fs::path(options.out_dir) / c["run"].get<std::string>() / "summary.json");
+        ReadJson(fs::path(options.sweep.out_dir) / c["run"].get<std::string>() / "summary.json");
     const double v = run["methods"]["ours"]["mpjae_deg.mean"].get<double>();
     EXPECT_DOUBLE_EQ(c["methods"]["ours"]["mpjae_deg.mean"].get<double>(), v);
     sum += v;
     EXPECT_TRUE(
-        fs::exists(fs::path(options.out_dir) / c["run"].get<std::string>() / "report.html"));
+        fs::exists(fs::path(options.sweep.out_dir) / c["run"].get<std::string>() / "report.html"));
   }
   const Json& ours = b["methods"]["ours"]["overall"]["metrics"]["mpjae_deg"];
   EXPECT_EQ(ours["n"].get<int>(), 2);
@@ -90,10 +90,10 @@ TEST(Benchmark, RunsEveryConditionAggregatesAndResumes) {
   EXPECT_TRUE(b["methods"]["ours"]["by"]["clip kind"].contains("dance"));
   EXPECT_TRUE(b["methods"]["ours"]["by"]["camera"].contains("perspective"));
 
-  const std::string html = ReadFileToString(options.out_dir + "/benchmark.html").value();
+  const std::string html = ReadFileToString(options.sweep.out_dir + "/benchmark.html").value();
   EXPECT_NE(html.find("/report.html\">"), std::string::npos);
   EXPECT_NE(html.find("<svg"), std::string::npos);
-  const std::string md = ReadFileToString(options.out_dir + "/BENCHMARK.md").value();
+  const std::string md = ReadFileToString(options.sweep.out_dir + "/BENCHMARK.md").value();
   EXPECT_NE(md.find("2 of 2 conditions finished"), std::string::npos);
 
   // A second invocation runs nothing and writes the same statistics.
@@ -101,7 +101,7 @@ TEST(Benchmark, RunsEveryConditionAggregatesAndResumes) {
   ASSERT_TRUE(second.ok()) << second.status().message();
   EXPECT_EQ(second->skipped, 2);
   EXPECT_EQ(second->ran, 0);
-  const Json again = ReadJson(fs::path(options.out_dir) / "benchmark.json");
+  const Json again = ReadJson(fs::path(options.sweep.out_dir) / "benchmark.json");
   EXPECT_EQ(again["methods"], b["methods"]);
   EXPECT_EQ(again["conditions"], b["conditions"]);
 }
@@ -113,10 +113,10 @@ TEST(Benchmark, ABadConditionIsAnErrorBeforeAnythingRuns) {
   StatusOr<BenchmarkSuite> suite = LoadSuiteString(text, "bad.yaml");
   ASSERT_TRUE(suite.ok()) << suite.status().message();
   BenchmarkOptions options;
-  options.out_dir = (dir / "out").string();
-  options.cache_dir = Cache();
-  options.show_progress = false;
-  options.silmocap_binary = Binary();
+  options.sweep.out_dir = (dir / "out").string();
+  options.sweep.cache_dir = Cache();
+  options.sweep.show_progress = false;
+  options.sweep.silmocap_binary = Binary();
   StatusOr<BenchmarkRunResult> r = RunBenchmark(*suite, options);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("bad.yaml:12: condition"), std::string::npos)

@@ -20,7 +20,7 @@ int RunBenchmarkCommand(const std::string& file,
   }
   if (aggregate_only) {
     StatusOr<std::vector<PlannedCondition>> planned = PlanSuite(*suite, options.source_dir);
-    Status s = planned.ok() ? AggregateBenchmark(*suite, *planned, options.out_dir, 0.0)
+    Status s = planned.ok() ? AggregateBenchmark(*suite, *planned, options.sweep.out_dir, 0.0)
                             : planned.status();
     if (!s.ok()) std::fprintf(stderr, "silmocap benchmark: %s\n", s.message().c_str());
     return s.ok() ? 0 : 1;
@@ -37,7 +37,7 @@ int RunBenchmarkCommand(const std::string& file,
       result->skipped,
       result->ran,
       result->seconds,
-      options.out_dir.c_str());
+      options.sweep.out_dir.c_str());
   return 0;
 }
 
@@ -57,23 +57,23 @@ void AddBenchmarkCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<Args>();
   cmd->add_option("suite", args->file, "suite file (YAML, e.g. experiments/suites/test.yaml)")
       ->required();
-  cmd->add_option("--out", args->options.out_dir, "benchmark folder")->required();
-  cmd->add_option("--jobs", args->options.jobs, "conditions at once (0 = all cores)")
+  cmd->add_option("--out", args->options.sweep.out_dir, "benchmark folder")->required();
+  cmd->add_option("--jobs", args->options.sweep.jobs, "conditions at once (0 = all cores)")
       ->capture_default_str();
-  cmd->add_option("--cache", args->options.cache_dir, "render cache (default results/cache)");
-  cmd->add_option("--backend", args->options.backend, "where conditions run: local | slurm")
+  cmd->add_option("--cache", args->options.sweep.cache_dir, "render cache (default results/cache)");
+  cmd->add_option("--backend", args->options.sweep.backend, "where conditions run: local | slurm")
       ->capture_default_str();
   cmd->add_option("--slurm-arg",
-                  args->options.slurm_args,
+                  args->options.sweep.slurm_args,
                   "an extra sbatch argument, e.g. --slurm-arg=--partition=X (repeatable)")
       ->allow_extra_args(false);
   cmd->add_option("--max-parallel",
-                  args->options.max_parallel,
+                  args->options.sweep.max_parallel,
                   "slurm: array tasks running at once (0 = no limit)");
   cmd->add_flag("--no-reports", args->no_reports, "no report.html per condition");
   cmd->add_flag("--aggregate-only", args->aggregate_only, "only rebuild the tables from the runs");
   cmd->callback([args, exit_code]() {
-    args->options.reports = !args->no_reports;
+    args->options.sweep.reports = !args->no_reports;
     *exit_code = RunBenchmarkCommand(args->file, args->options, args->aggregate_only);
   });
 }

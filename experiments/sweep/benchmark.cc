@@ -141,11 +141,12 @@ StatusOr<std::string> BenchmarkJson(const BenchmarkSuite& suite,
 }  // namespace
 
 Status BenchmarkOptions::Validate() const {
-  if (out_dir.empty()) return InvalidArgument("benchmark: --out must name a folder");
-  if (jobs < 0)
-    return InvalidArgument("benchmark: --jobs = {}: must be >= 0 (0 = all cores)", jobs);
-  if (backend != "local" && backend != "slurm") {
-    return InvalidArgument("benchmark: --backend {}: expected local or slurm", backend);
+  if (sweep.out_dir.empty()) return InvalidArgument("benchmark: --out must name a folder");
+  if (sweep.jobs < 0) {
+    return InvalidArgument("benchmark: --jobs = {}: must be >= 0 (0 = all cores)", sweep.jobs);
+  }
+  if (sweep.backend != "local" && sweep.backend != "slurm") {
+    return InvalidArgument("benchmark: --backend {}: expected local or slurm", sweep.backend);
   }
   return Status::Ok();
 }
@@ -179,17 +180,7 @@ StatusOr<BenchmarkRunResult> RunBenchmark(const BenchmarkSuite& suite,
   const auto start = std::chrono::steady_clock::now();
   SILMOCAP_ASSIGN_OR_RETURN(const std::vector<PlannedCondition> planned,
                             PlanSuite(suite, options.source_dir));
-  SweepOptions sweep;
-  sweep.out_dir = options.out_dir;
-  sweep.jobs = options.jobs;
-  sweep.cache_dir = options.cache_dir;
-  sweep.backend = options.backend;
-  sweep.slurm_args = options.slurm_args;
-  sweep.max_parallel = options.max_parallel;
-  sweep.reports = options.reports;
-  sweep.show_progress = options.show_progress;
-  sweep.silmocap_binary = options.silmocap_binary;
-  StatusOr<SweepResult> ran = RunSweep(SuiteSweep(suite, planned), sweep);
+  StatusOr<SweepResult> ran = RunSweep(SuiteSweep(suite, planned), options.sweep);
   BenchmarkRunResult result;
   result.conditions = static_cast<int>(planned.size());
   if (ran.ok()) {
@@ -200,7 +191,8 @@ StatusOr<BenchmarkRunResult> RunBenchmark(const BenchmarkSuite& suite,
   // Failed runs (kInternal after the sweep aggregated) still leave the finished conditions'
   // tables; any other error stopped the sweep before it ran anything.
   if (ran.ok() || ran.status().code() == StatusCode::kInternal) {
-    SILMOCAP_RETURN_IF_ERROR(AggregateBenchmark(suite, planned, options.out_dir, result.seconds));
+    SILMOCAP_RETURN_IF_ERROR(
+        AggregateBenchmark(suite, planned, options.sweep.out_dir, result.seconds));
   }
   if (!ran.ok()) return ran.status().WithContext("benchmark " + suite.name);
   return result;

@@ -17,20 +17,20 @@
 
 #include "core/status.h"
 #include "experiments/config/benchmark_suite.h"
+#include "experiments/sweep/sweep.h"
 
 namespace silmocap {
 
 struct BenchmarkOptions {
-  std::string out_dir;            // required
-  int jobs = 0;                   // parallel conditions; 0 = the number of cores
-  std::string cache_dir;          // render cache; "" = <source>/results/cache
-  std::string backend = "local";  // local | slurm (experiments/sweep/sweep.h)
-  std::vector<std::string> slurm_args;
-  int max_parallel = 0;
-  bool reports = true;  // each condition's report.html (linked from benchmark.html)
-  bool show_progress = true;
-  std::string source_dir;       // "" = the compiled-in source directory
-  std::string silmocap_binary;  // "" = this process's executable
+  // How the conditions run: a sweep's options (out_dir required: the benchmark folder; jobs are
+  // conditions at once). Unlike a sweep's, each condition writes its report.html by default,
+  // which benchmark.html links.
+  SweepOptions sweep = [] {
+    SweepOptions s;
+    s.reports = true;
+    return s;
+  }();
+  std::string source_dir;  // "" = the compiled-in source directory
   Status Validate() const;
 };
 

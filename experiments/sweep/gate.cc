@@ -201,11 +201,11 @@ StatusOr<RunSummary> RunGateSet(const GateSet& set,
   std::error_code ec;
   fs::remove_all(out, ec);
   BenchmarkOptions bench;
-  bench.out_dir = out.string();
-  bench.cache_dir = options.cache_dir;
-  bench.reports = false;
-  bench.show_progress = options.show_progress;
-  bench.silmocap_binary = options.silmocap_binary;
+  bench.sweep.out_dir = out.string();
+  bench.sweep.cache_dir = options.cache_dir;
+  bench.sweep.reports = false;
+  bench.sweep.show_progress = options.show_progress;
+  bench.sweep.silmocap_binary = options.silmocap_binary;
   StatusOr<BenchmarkRunResult> ran = RunBenchmark(suite, bench);
   if (!ran.ok()) return ran.status().WithContext("gate " + set.suite.string());
   return SuiteValues(out);
