@@ -2,7 +2,7 @@
 """Trains the part network of issue 21 on a `silmocap training-set` folder and exports it for
 solver/evidence/part_evidence.h (ONNX for OpenCV 4.6 and its <stem>.json description).
 
-    scripts/train_parts --data out/parts_set --out data/models/parts [--epochs 8] [--minutes 85]
+    scripts/train_parts --data out/parts_set --out data/models/parts [--epochs 24] [--minutes 85]
 
 The network: a small U-Net (Conv-BatchNorm-ReLU, bilinear upsampling, concatenated skips) whose
 first convolution has stride 2, so that its output grid is half the crop (64 x 64 for a 128 crop):
@@ -499,9 +499,10 @@ def main():
     ap.add_argument("--out", required=True, help="model folder (e.g. data/models/parts)")
     ap.add_argument("--input", choices=["rgb", "rgb+silhouette"], default="rgb",
                     help="the crop alone, or with the solver's silhouette as a 4th channel")
-    ap.add_argument("--widths", default="16,32,48,64", help="channels at 1/2, 1/4, 1/8, 1/16")
-    ap.add_argument("--epochs", type=float, default=8.0)
-    ap.add_argument("--batch", type=int, default=32)
+    # The defaults are the committed model's recipe (data/models/parts/MODEL.md).
+    ap.add_argument("--widths", default="16,32,64,128", help="channels at 1/2, 1/4, 1/8, 1/16")
+    ap.add_argument("--epochs", type=float, default=24.0)
+    ap.add_argument("--batch", type=int, default=16)
     ap.add_argument("--lr", type=float, default=3e-3)
     ap.add_argument("--minutes", type=float, default=85.0, help="stop training after this long")
     ap.add_argument("--seed", type=int, default=21)
